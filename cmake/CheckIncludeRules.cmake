@@ -26,8 +26,34 @@ foreach(module core geometry section structure aero aeroelastic sbw study io)
     endforeach()
   endforeach()
 endforeach()
+
+# One chain (docs/ARCHITECTURE.md, "The data path of a flutter run"): Q(k) is assembled from
+# D(k) only by aeroelastic/flutter_chain.cpp, the influence matrices of a method are made only
+# by aero/unsteady_method.cpp's factory (or inside aero), and the matched-Mach loop exists once.
+# A front end (src/io, src/sbw, src/study, apps, python) that calls these steps itself breaks it.
+set(chain_calls "generalized_aerodynamic_forces\\(;doublet_lattice_aic_set\\(;seed_doublet_lattice_aic\\(;seed_doublet_lattice_aic_set\\(;doublet_point_aic\\(;doublet_point_aic_set\\(;doublet_hybrid_aic\\(;doublet_hybrid_aic_set\\(;strip_theory_loads\\(;mach_history\\.emplace_back")
+file(GLOB_RECURSE front_ends ${SOURCE_DIR}/src/io/*.cpp ${SOURCE_DIR}/src/sbw/*.cpp ${SOURCE_DIR}/src/study/*.cpp
+     ${SOURCE_DIR}/src/aeroelastic/*.cpp ${SOURCE_DIR}/apps/*.cpp)
+# the chain itself, and the definitions of the steps
+set(chain_home "src/aeroelastic/flutter_chain.cpp;src/aeroelastic/modal_model.cpp")
+foreach(f IN LISTS front_ends)
+  file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+  list(FIND chain_home ${rel} home)
+  if(NOT home EQUAL -1)
+    continue()
+  endif()
+  file(STRINGS ${f} lines)
+  foreach(pattern IN LISTS chain_calls)
+    foreach(line IN LISTS lines)
+      if(line MATCHES "${pattern}" AND NOT line MATCHES "^[ \t]*//")
+        list(APPEND violations "${rel}: assembles a step of the flutter chain itself ('${pattern}'): call aeroelastic/flutter_chain.hpp (${line})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
 if(violations)
   list(JOIN violations "\n" msg)
   message(FATAL_ERROR "include rules broken:\n${msg}")
 endif()
-message(STATUS "include rules hold")
+message(STATUS "include rules hold; the flutter chain is assembled in src/aeroelastic/flutter_chain.cpp only")

@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "brace/core/text.hpp"
+
 #include <cctype>
 #include <iostream>
 
@@ -20,11 +22,7 @@ io::StructureInput load_model(const std::string& path) {
   return io::read_structure_yaml_file(path);
 }
 
-std::string file_safe(const std::string& name) {
-  std::string r;
-  for (char c : name) r += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return r;
-}
+std::string file_safe(const std::string& name) { return brace::file_safe(name); }
 
 void write_results_folder(const std::string& out, const std::string& json_name, nlohmann::json& results,
                           std::vector<std::string>& written, const std::string& model_path,

@@ -87,7 +87,7 @@ int run_envelope(const Args& a) {
   o.fuel_masses = a.fuel_masses;
   o.rules.dive_mach_rule = a.dive_mach_rule == "ratio" ? study::DiveMachRule::kRatio : study::DiveMachRule::kMargin;
   o.reference.mach_limit = a.mach_limit;
-  o.reference.aic_cache = std::make_shared<sbw::AicCache>();
+  o.reference.aic_cache = std::make_shared<aero::AicCache>();
   std::function<void(const std::string&)> progress;
   if (!a.quiet) progress = [](const std::string& s) { std::cerr << "brace envelope: " << s << "\n" << std::flush; };
   const study::FlutterEnvelopeResult r = study::run_flutter_envelope(config, o, progress);

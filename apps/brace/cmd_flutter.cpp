@@ -17,6 +17,8 @@
 
 #include "brace/aeroelastic/atmosphere.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/core/text.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/io/aero_yaml.hpp"
 #include "brace/io/aeroelastic_yaml.hpp"
 #include "brace/io/flutter_chain.hpp"
@@ -29,9 +31,8 @@ namespace brace::cli {
 
 namespace {
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
 
@@ -54,11 +55,6 @@ std::filesystem::path find_plot_script(const std::string& name) {
   return {};
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string r = "'";
-  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return r + "'";
-}
 
 // Runs the plot script; returns the PNG files it reports (one per line on stdout).
 std::vector<std::string> make_plots(const std::filesystem::path& json, const std::filesystem::path& out,
@@ -121,7 +117,7 @@ int run_flutter(const std::string& model_path, const std::string& out, bool plot
       "brace flutter: {}\n  aerodynamics: {} boxes on {} surfaces, GAF by {}, REFC {:.6g} m (b = {:.6g} m), "
       "{} reduced frequencies {:g}..{:g}, Mach {}\n",
       aero_in.name.empty() ? model_path : aero_in.name, mesh.n_panel(), mesh.surface_names.size(),
-      io::to_string(ae.gaf.method), refc, b, ae.gaf.reduced_frequencies.size(), ae.gaf.reduced_frequencies.front(),
+      aero::to_string(ae.gaf.method), refc, b, ae.gaf.reduced_frequencies.size(), ae.gaf.reduced_frequencies.front(),
       ae.gaf.reduced_frequencies.back(), fmt::join(ae.gaf.mach_numbers, ", "));
 
   // modes -> splines -> modal model -> GAF per Mach -> divergence -> flutter solves (progress on stderr)
@@ -184,14 +180,14 @@ int run_flutter(const std::string& model_path, const std::string& out, bool plot
     const aeroelastic::FlutterResult& r = fc.result;
     worst = std::max(worst, exit_code_of(r.status));
     std::cout << fmt::format("\ncondition '{}', {}, M {}, {}:\n  {}\n", fc.condition,
-                             io::flutter_method_name(fc.method), fc.mach, io::describe_atmosphere(fc), r.report());
+                             aeroelastic::to_string(fc.method), fc.mach, io::describe_atmosphere(fc), r.report());
     nlohmann::json jc = io::flutter_case_to_json(fc);
     nlohmann::json jx = jc["crossings"];
     for (std::size_t ix = 0; ix < r.crossings.size(); ++ix) {
       const aeroelastic::FlutterCrossing& x = r.crossings[ix];
       std::string line =
           fmt::format("  {}: branch {} (mode {}) at V = {:.6g} m/s (EAS {:.6g} m/s), rho {:.6g} kg/m^3",
-                      io::to_string(x.kind), x.branch + 1,
+                      aeroelastic::to_string(x.kind), x.branch + 1,
                       mode_numbers[static_cast<std::size_t>(r.branches[x.branch].mode)], x.velocity, x.eas, x.density);
       if (x.kind != aeroelastic::FlutterCrossing::Kind::kDivergence)
         line += fmt::format(", f = {:.6g} Hz ({:.6g} rad/s), k = {:.6g}", x.frequency_hz,
@@ -255,7 +251,7 @@ int run_flutter(const std::string& model_path, const std::string& out, bool plot
   }
 
   results["modes"] = jmodes;
-  results["gaf"] = {{"method", io::to_string(ae.gaf.method)},
+  results["gaf"] = {{"method", aero::to_string(ae.gaf.method)},
                     {"reference_chord_m", refc},
                     {"reference_semichord_m", b},
                     {"mach_numbers", ae.gaf.mach_numbers},

@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/io/nastran/reader.hpp"
 #include "brace/io/nastran/solve.hpp"
 #include "brace/io/results.hpp"
@@ -29,12 +30,7 @@ int run_nastran(const std::string& deck_path, const std::string& json_path, cons
   const nas::Deck deck = nas::read_deck_file(deck_path, ro);
   deck.validate();
   nas::DeckRunOptions opt;
-  if (aero == "dlm")
-    opt.aerodynamics = nas::DeckAerodynamics::kDlm;
-  else if (aero == "dlm_quartic")
-    opt.aerodynamics = nas::DeckAerodynamics::kDlmQuartic;
-  else if (aero == "seed_dlm")
-    opt.aerodynamics = nas::DeckAerodynamics::kSeedDlm;
+  opt.aerodynamics = *aero::parse_unsteady_method(aero);  // --aero checks the name against the table
   opt.p_method = p_method;
   opt.pk_interpolation =
       k_interpolation == "linear" ? aeroelastic::GafInterpolation::kLinear : aeroelastic::GafInterpolation::kBeamSpline;
@@ -126,8 +122,10 @@ void register_nastran(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   sub->add_option("--json", *json, "write the result as JSON to this file (atomically)");
   sub->add_option("--plots", *plot_dir, "folder of the V-g/V-f plots (default: next to the JSON, <name>_plots)");
-  sub->add_option("--aero", *aero, "unsteady aerodynamics: dlm (NASTRAN's), dlm_quartic, seed_dlm")
-      ->check(CLI::IsMember({"dlm", "dlm_quartic", "seed_dlm"}));
+  std::vector<std::string> methods;
+  for (const auto& m : aero::unsteady_methods()) methods.emplace_back(m.name);
+  sub->add_option("--aero", *aero, "unsteady aerodynamics: " + aero::unsteady_method_names() + " (default dlm, NASTRAN's)")
+      ->check(CLI::IsMember(methods));
   sub->add_flag("--skip-unsupported", *skip, "list cards brace does not model and go on (default: they are errors)");
   sub->add_flag("--no-plots", *no_plots, "do not run scripts/plot_flutter.py");
   sub->add_flag("--quiet", *quiet, "do not print the summary");

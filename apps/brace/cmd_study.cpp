@@ -98,7 +98,7 @@ int run(const Args& a, int& exit_code) {
                                s.sample.size(), outputs.size(), in.base_source, ranks,
                                a.no_reuse ? ", no AIC reuse between points (--no-reuse)" : "");
   }
-  auto cache = std::make_shared<sbw::AicCache>();
+  auto cache = std::make_shared<aero::AicCache>();
   ro.aic_cache = cache;
 #ifdef BRACE_HAVE_MPI
   study::StudyResult r = session.active() && ranks > 1 ? study::run_study_mpi(s, ro, session) : study::run_study(s, ro);

@@ -8,8 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "brace/aero/doublet_point.hpp"
-#include "brace/aero/seed_doublet_lattice.hpp"
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aero/strip_theory.hpp"
 #include "brace/aero/unsteady_loads.hpp"
 #include "brace/io/aero_yaml.hpp"
@@ -43,7 +42,7 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
   }
   const double refc = u.reference_chord ? *u.reference_chord : opt.reference.chord;
   opt.reference_semichord = 0.5 * refc;
-  const std::string method = io::to_string(u.method);
+  const std::string method = aero::to_string(u.method);
   std::cout << fmt::format(
       "unsteady aerodynamics ({}): {} panels in {} strips, M {}, REFC {:.6g} m (b = {:.6g} m), {} reduced frequencies, "
       "{} "
@@ -51,7 +50,7 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
       method, mesh.n_panel(), mesh.strips.size(), u.mach, refc, opt.reference_semichord, u.reduced_frequencies.size(),
       u.motions.size(), opt.reference.area, opt.reference.chord, opt.reference.span,
       in.reference ? "" : " (from the planform)");
-  if (u.method == io::UnsteadyInput::Method::kStrip && u.mach > 0.0 && !u.strip.prandtl_glauert)
+  if (u.method == aero::UnsteadyMethod::kStrip && u.mach > 0.0 && !u.strip.prandtl_glauert)
     std::cout << "  note: strip theory is incompressible; mach enters only with strip.prandtl_glauert: true\n";
   fs::create_directories(fs::path(out));
   if (format != AicFormat::kNone) fs::create_directories(fs::path(out) / "aic");
@@ -93,37 +92,16 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
   };
 
   aero::GafSet set;
-  if (u.method == io::UnsteadyInput::Method::kStrip) {
+  if (!aero::has_aic(u.method)) {  // strip theory: loads of the strips, no D(k)
     set = aero::strip_theory_gaf_set(mesh, u.reduced_frequencies, u.motions, opt, u.strip, observer);
-  } else if (u.method == io::UnsteadyInput::Method::kSeedDlm) {
-    aero::SeedDlmOptions o;  // Gauss points by seed Table 4.1, steady part by the VLM
-    o.mach = u.mach;
-    o.reference_semichord = opt.reference_semichord;
-    o.integrals = u.integrals;
-    const aero::AicProvider p = [&mesh, o](double k) { return aero::seed_doublet_lattice_aic(mesh, k, o); };
-    set = aero::compute_gaf_set(mesh, p, u.reduced_frequencies, u.motions, opt, observer);
-  } else if (u.method == io::UnsteadyInput::Method::kDhm) {
-    aero::DhmOptions o;  // Table 4.3: VLM steady, DLM increment near, DPM far
-    o.mach = u.mach;
-    o.reference_semichord = opt.reference_semichord;
-    o.integrals = u.integrals;
-    const aero::AicProvider p = [&mesh, o](double k) { return aero::doublet_hybrid_aic(mesh, k, o); };
-    set = aero::compute_gaf_set(mesh, p, u.reduced_frequencies, u.motions, opt, observer);
-  } else if (u.method == io::UnsteadyInput::Method::kDpm) {
-    aero::DpmOptions o;  // strip-sum (Eversman-Pitt) self term
-    o.mach = u.mach;
-    o.reference_semichord = opt.reference_semichord;
-    o.integrals = u.integrals;
-    const aero::AicProvider p = [&mesh, o](double k) { return aero::doublet_point_aic(mesh, k, o); };
-    set = aero::compute_gaf_set(mesh, p, u.reduced_frequencies, u.motions, opt, observer);
   } else {
-    aero::DlmOptions d;
-    d.mach = u.mach;
-    d.reference_semichord = opt.reference_semichord;
-    d.integrals = u.integrals;
-    d.approximation = u.method == io::UnsteadyInput::Method::kDlmQuartic ? aero::DlmOptions::Approximation::kQuartic
-                                                                         : aero::DlmOptions::Approximation::kQuadratic;
-    set = aero::compute_gaf_set(mesh, aero::dlm_aic_provider(mesh, d), u.reduced_frequencies, u.motions, opt, observer);
+    aero::UnsteadyAeroOptions ao;
+    ao.method = u.method;
+    ao.mach = u.mach;
+    ao.reference_semichord = opt.reference_semichord;
+    ao.integrals = u.integrals;
+    set = aero::compute_gaf_set(mesh, aero::unsteady_aic_provider(mesh, ao), u.reduced_frequencies, u.motions, opt,
+                                observer);
   }
 
   for (const auto& f : set.frequencies) {
@@ -163,7 +141,7 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
                         {"aic_format", format == AicFormat::kNpy   ? "npy"
                                        : format == AicFormat::kCsv ? "csv"
                                                                    : "none"}};
-  if (u.method == io::UnsteadyInput::Method::kStrip)
+  if (u.method == aero::UnsteadyMethod::kStrip)
     results["options"]["strip"] = {{"prandtl_glauert", u.strip.prandtl_glauert},
                                    {"lift_slope_factor", u.strip.lift_slope_factor}};
   results["n_panels"] = mesh.n_panel();

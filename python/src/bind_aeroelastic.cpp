@@ -1,28 +1,20 @@
 // Splines, modal models, generalized aerodynamic forces, flutter, divergence and trim
 // (include/brace/aeroelastic/*.hpp).
 #include "brace/aero/doublet_lattice.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "common.hpp"
 
 namespace brace::python {
 
 namespace {
-const std::vector<std::pair<aeroelastic::FlutterMethod, std::string>> kMethods{
-    {aeroelastic::FlutterMethod::kPK, "pk"},
-    {aeroelastic::FlutterMethod::kK, "k"},
-    {aeroelastic::FlutterMethod::kKE, "ke"},
-    {aeroelastic::FlutterMethod::kPRational, "p"}};
-
-std::string kind_name(aeroelastic::FlutterCrossing::Kind k) {
-  switch (k) {
-    case aeroelastic::FlutterCrossing::Kind::kFlutter:
-      return "flutter";
-    case aeroelastic::FlutterCrossing::Kind::kRestabilises:
-      return "restabilises";
-    case aeroelastic::FlutterCrossing::Kind::kDivergence:
-      return "divergence";
-  }
-  return "?";
-}
+// The choices of FlutterOptions.method: the names of aeroelastic::to_string (the one table).
+const std::vector<std::pair<aeroelastic::FlutterMethod, std::string>> kMethods = [] {
+  using aeroelastic::FlutterMethod;
+  std::vector<std::pair<FlutterMethod, std::string>> v;
+  for (FlutterMethod m : {FlutterMethod::kPK, FlutterMethod::kK, FlutterMethod::kKE, FlutterMethod::kPRational})
+    v.emplace_back(m, aeroelastic::to_string(m));
+  return v;
+}();
 
 template <class T>
 Eigen::Matrix<T, Eigen::Dynamic, 1> vec(const std::vector<T>& v) {
@@ -65,18 +57,11 @@ py::object branch_to_py(const aeroelastic::FlutterBranch& b) {
 
 }  // namespace
 
-std::string method_name(aeroelastic::FlutterMethod m) {
-  for (const auto& [e, s] : kMethods)
-    if (e == m) return s;
-  return "?";
-}
+std::string method_name(aeroelastic::FlutterMethod m) { return aeroelastic::to_string(m); }
 aeroelastic::FlutterMethod method_from_name(const std::string& s) {
-  std::vector<std::string> names;
-  for (const auto& [e, n] : kMethods) {
-    if (n == s) return e;
-    names.push_back(n);
-  }
-  throw ArgumentError("flutter method '" + s + "' is not one of 'pk', 'k', 'ke', 'p'" + did_you_mean(s, names));
+  if (const auto m = aeroelastic::parse_flutter_method(s)) return *m;
+  throw ArgumentError("flutter method '" + s + "' is not one of 'pk', 'k', 'ke', 'p'" +
+                      did_you_mean(s, {"pk", "k", "ke", "p"}));
 }
 
 py::object to_py(const aeroelastic::FlutterResult& r) {
@@ -88,7 +73,7 @@ py::object to_py(const aeroelastic::FlutterResult& r) {
   for (const auto& b : r.branches) br.append(branch_to_py(b));
   for (const auto& c : r.crossings) {
     py::dict x;
-    x["kind"] = kind_name(c.kind), x["branch"] = c.branch, x["velocity"] = c.velocity, x["eas"] = c.eas;
+    x["kind"] = aeroelastic::to_string(c.kind), x["branch"] = c.branch, x["velocity"] = c.velocity, x["eas"] = c.eas;
     x["density"] = c.density, x["frequency_hz"] = c.frequency_hz, x["reduced_frequency"] = c.reduced_frequency;
     cr.append(make("FlutterCrossing", x));
   }
@@ -289,11 +274,16 @@ void bind_aeroelastic(py::module_& m) {
         po.attr("approximation") = approximation;
         po.attr("integrals") = integrals;
         o = po.cast<aero::DlmOptions>();
+        aeroelastic::GafOptions go;  // the chain's Q(k) step (aeroelastic/flutter_chain.hpp)
+        go.aero.method = o.approximation == aero::DlmOptions::Approximation::kQuartic ? aero::UnsteadyMethod::kDlmQuartic
+                                                                                      : aero::UnsteadyMethod::kDlm;
+        go.aero.reference_semichord = b;
+        go.aero.integrals = o.integrals;
+        go.reduced_frequencies = ks;
         aeroelastic::GafTable t;
         {
           py::gil_scoped_release release;
-          t = aeroelastic::generalized_aerodynamic_forces(s, mesh, aero::doublet_lattice_aic_set(mesh, ks, o), ks, mach,
-                                                          b);
+          t = aeroelastic::gaf_table(s, mesh, mach, go);
         }
         return to_py(t);
       },

@@ -40,7 +40,7 @@ py::object result_to_py(const nas::DeckResult& r, const std::vector<std::string>
   py::dict d;
   d["deck_path"] = r.deck_path;
   d["sol"] = r.sol;
-  d["aerodynamics"] = std::string(nas::to_string(r.aerodynamics));
+  d["aerodynamics"] = std::string(aero::to_string(r.aerodynamics));
   d["p_method"] = r.p_method;
   py::list subcases;
   for (const auto& s : r.subcases) {
@@ -123,16 +123,7 @@ void bind_nastran(py::module_& m) {
          bool skip_unsupported) {
         Deck d = py::isinstance<Deck>(deck) ? deck.cast<Deck>() : read(py::str(deck), skip_unsupported);
         nas::DeckRunOptions o;
-        if (aerodynamics == "dlm")
-          o.aerodynamics = nas::DeckAerodynamics::kDlm;
-        else if (aerodynamics == "dlm_quartic")
-          o.aerodynamics = nas::DeckAerodynamics::kDlmQuartic;
-        else if (aerodynamics == "seed_dlm")
-          o.aerodynamics = nas::DeckAerodynamics::kSeedDlm;
-        else
-          throw ArgumentError("run_deck: aerodynamics '" + aerodynamics +
-                              "' is not one of 'dlm', 'dlm_quartic', 'seed_dlm'" +
-                              did_you_mean(aerodynamics, {"dlm", "dlm_quartic", "seed_dlm"}));
+        o.aerodynamics = unsteady_method_from_name("run_deck: aerodynamics", aerodynamics);
         o.p_method = p_method;
         if (!progress.is_none()) {
           auto cb = std::make_shared<py::object>(progress);
@@ -152,7 +143,8 @@ void bind_nastran(py::module_& m) {
       py::arg("deck"), py::arg("aerodynamics") = "dlm", py::arg("p_method") = false, py::arg("progress") = py::none(),
       py::arg("skip_unsupported") = false,
       "What `brace nastran DECK` computes: SOL 103 modes or SOL 145 flutter (K, KE, PK, PKNL) of a Deck or a path. "
-      "aerodynamics: 'dlm' (NASTRAN's), 'dlm_quartic', 'seed_dlm'; p_method: solve PK requests by the rational "
+      "aerodynamics: one of brace's unsteady methods ('dlm', NASTRAN's, the default; 'dlm_quartic', 'strip', "
+      "'seed_dlm', 'dhm', 'dpm'); p_method: solve PK requests by the rational "
       "p-method. Returns DeckResult (velocities in deck units, summary = the NASTRAN-like printout).");
 }
 

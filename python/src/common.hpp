@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aero/vortex_lattice.hpp"
 #include "brace/aeroelastic/divergence.hpp"
 #include "brace/aeroelastic/flutter.hpp"
@@ -39,6 +40,10 @@ inline std::string status_name(Status s) { return std::string(to_string(s)); }
 
 /// "did you mean" for a name among candidates ("" when nothing is close).
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+/// The unsteady method of a name of aero/unsteady_method.hpp's table; an ArgumentError
+/// "<what> '<name>' is not one of dlm, ... (did you mean ...)" otherwise.
+aero::UnsteadyMethod unsteady_method_from_name(const std::string& what, const std::string& name);
 
 // --- options: pybind classes whose fields are read/write, built from keywords ---------------
 /// Sets the attributes of `self` from `kw`; an unknown keyword is an ArgumentError naming it,

@@ -22,6 +22,13 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return m.empty() ? std::string() : " (did you mean '" + m[0].cast<std::string>() + "'?)";
 }
 
+aero::UnsteadyMethod unsteady_method_from_name(const std::string& what, const std::string& name) {
+  if (const auto m = aero::parse_unsteady_method(name)) return *m;
+  std::vector<std::string> names;
+  for (const auto& m : aero::unsteady_methods()) names.emplace_back(m.name);
+  throw ArgumentError(what + " '" + name + "' is not one of " + aero::unsteady_method_names() + did_you_mean(name, names));
+}
+
 void apply_keywords(py::handle self, const py::kwargs& kw, const std::vector<std::string>& fields,
                     const std::string& class_name) {
   for (auto item : kw) {

@@ -1,5 +1,5 @@
 # Sources of the unsteady methods join the list as they land (one concept per file).
-set(_aero_sources vortex.cpp vortex_lattice.cpp kernel.cpp doublet_lattice.cpp theodorsen.cpp
+set(_aero_sources vortex.cpp vortex_lattice.cpp kernel.cpp doublet_lattice.cpp theodorsen.cpp unsteady_method.cpp
                   detail/line_integrals.cpp)
 foreach(f doublet_point.cpp seed_doublet_lattice.cpp strip_theory.cpp unsteady_loads.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})

@@ -7,6 +7,7 @@
 
 #include "aero/detail/line_integrals.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/special_functions.hpp"
 
 namespace brace::aero {
 
@@ -284,39 +285,6 @@ cd dpm_kernel(const PairFrame& f, const Vector3d& line_mid, const std::vector<Ro
   return avg + regular_value(f, 0.0, kappa, mach, method);
 }
 
-cd exponential_integral(int n, cd z) {
-  if (n < 1) throw ArgumentError("exponential_integral: n = " + std::to_string(n) + " must be >= 1");
-  if (!(z.real() >= 0.0)) throw ArgumentError("exponential_integral: need Re z >= 0");
-  if (std::abs(z) == 0.0) {
-    if (n == 1) throw ArgumentError("exponential_integral: E_1(0) is infinite");
-    return 1.0 / double(n - 1);
-  }
-  if (std::abs(z) <= 2.0) {
-    // E_1 by its power series, then E_{m+1} = (e^{-z} - z E_m)/m
-    cd sum = 0.0, term = 1.0;
-    for (int k = 1; k < 60; ++k) {
-      term *= -z / double(k);
-      sum += term / double(k);
-      if (std::abs(term) < 1e-18) break;
-    }
-    cd e = -kEulerGamma - std::log(z) - sum;
-    const cd ez = std::exp(-z);
-    for (int m = 1; m < n; ++m) e = (ez - z * e) / double(m);
-    return e;
-  }
-  // continued fraction (modified Lentz), converges for Re z >= 0, |z| > 2
-  cd b = z + double(n), c = 1e300, d = 1.0 / b, h = d;
-  for (int i = 1; i < 2000; ++i) {
-    const double an = -double(i) * (n - 1 + i);
-    b += 2.0;
-    d = 1.0 / (an * d + b);
-    c = b + an / c;
-    const cd del = c * d;
-    h *= del;
-    if (std::abs(del - 1.0) < 1e-16) break;
-  }
-  return h * std::exp(-z);
-}
 
 }  // namespace detail
 

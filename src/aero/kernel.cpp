@@ -9,6 +9,7 @@
 
 #include "brace/core/error.hpp"
 #include "brace/core/gauss_legendre.hpp"
+#include "brace/core/special_functions.hpp"
 
 namespace brace::aero {
 
@@ -215,41 +216,8 @@ constexpr double kSplitSigma = 2.0;   // |sigma| <= this (and |u1| < kTailStart)
 constexpr double kAsymptotic = 40.0;  // |sigma| sqrt(1 + u1^2) >= this: the asymptotic form
 constexpr double kEps = 1e-17;
 
-// E_n(z) = int_1^inf e^{-z t} t^{-n} dt (principal branch, cut z < 0; Im z = -0 is below the cut).
-cd expint_series(int n, cd z) {  // all z; used where |z| + Re z is small (no cancellation)
-  cd sum = n > 1 ? cd(1.0 / (n - 1)) : -std::log(z) - kEulerGamma;
-  cd fact = 1.0;
-  for (int i = 1; i < 500; ++i) {
-    fact *= -z / static_cast<double>(i);
-    cd del;
-    if (i != n - 1) {
-      del = -fact / static_cast<double>(i - n + 1);
-    } else {
-      double psi = -kEulerGamma;
-      for (int j = 1; j < n; ++j) psi += 1.0 / j;
-      del = fact * (-std::log(z) + psi);
-    }
-    sum += del;
-    if (std::abs(del) < kEps * std::abs(sum)) break;
-  }
-  return sum;
-}
-
-cd expint_cf(int n, cd z) {  // modified Lentz on the continued fraction; Re z >= 0 or |z| + Re z large
-  cd b = z + static_cast<double>(n), c = 1e300, d = 1.0 / b, h = d;
-  for (int i = 1; i < 1000; ++i) {
-    const double an = -static_cast<double>(i) * (n - 1 + i);
-    b += 2.0;
-    d = 1.0 / (an * d + b);
-    c = b + an / c;
-    const cd del = c * d;
-    h *= del;
-    if (std::abs(del - 1.0) < 1e-16) break;
-  }
-  return h * std::exp(-z);
-}
-
-cd expint(int n, cd z) { return std::abs(z) + z.real() < 7.0 ? expint_series(n, z) : expint_cf(n, z); }
+// E_n(z): brace::exponential_integral (core/special_functions.hpp).
+cd expint(int n, cd z) { return exponential_integral(n, z); }
 
 // E_n(z) for n = n_lo .. n_hi: one direct value at n0 ~ |z| and the recurrence
 // E_{n+1} = (e^{-z} - z E_n)/n upward (stable for n > |z|) and downward (stable for n < |z|).

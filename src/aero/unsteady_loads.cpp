@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::aero {
 
@@ -17,12 +18,7 @@ using cd = std::complex<double>;
 using Eigen::Vector3d;
 constexpr cd kI{0.0, 1.0};
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 Vector3d load_point(const geometry::Panel& p) { return 0.5 * (p.vortex_a + p.vortex_b); }
 

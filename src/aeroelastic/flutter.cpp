@@ -609,19 +609,15 @@ FlutterResult solve_p_rational(const ModalStructure& s, const GafTable& gaf, con
   return res;
 }
 
-const char* method_name(FlutterMethod m) {
-  switch (m) {
-    case FlutterMethod::kK:
-      return "K";
-    case FlutterMethod::kKE:
-      return "KE";
-    case FlutterMethod::kPK:
-      return "PK";
-    case FlutterMethod::kPRational:
-      return "p (Roger RFA)";
-  }
-  return "?";
-}
+struct MethodName {
+  FlutterMethod method;
+  const char* name;
+  const char* display;
+};
+constexpr MethodName kMethodNames[] = {{FlutterMethod::kPK, "pk", "PK"},
+                                       {FlutterMethod::kK, "k", "K"},
+                                       {FlutterMethod::kKE, "ke", "KE"},
+                                       {FlutterMethod::kPRational, "p", "p (Roger RFA)"}};
 }  // namespace
 
 void FlutterOptions::validate(int n_mode) const {
@@ -706,7 +702,7 @@ const FlutterCrossing* FlutterResult::first_flutter() const {
 
 std::string FlutterResult::report() const {
   std::ostringstream os;
-  os << method_name(method) << ": ";
+  os << display_name(method) << ": ";
   const FlutterCrossing* f = first_flutter();
   const FlutterCrossing* d = nullptr;
   for (const FlutterCrossing& c : crossings)
@@ -810,6 +806,43 @@ FlutterResult solve_flutter(const ModalStructure& structure, const GafTable& gaf
     res.message = std::to_string(res.crossings.size()) + " crossing(s)";
   }
   return res;
+}
+
+const char* to_string(FlutterMethod method) noexcept {
+  for (const auto& m : kMethodNames)
+    if (m.method == method) return m.name;
+  return "?";
+}
+
+const char* display_name(FlutterMethod method) noexcept {
+  for (const auto& m : kMethodNames)
+    if (m.method == method) return m.display;
+  return "?";
+}
+
+std::optional<FlutterMethod> parse_flutter_method(std::string_view name) noexcept {
+  for (const auto& m : kMethodNames)
+    if (name == m.name) return m.method;
+  return std::nullopt;
+}
+
+std::string flutter_method_names() {
+  std::string s;
+  const std::size_t n = std::size(kMethodNames);
+  for (std::size_t i = 0; i < n; ++i) s += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kMethodNames[i].name;
+  return s;
+}
+
+const char* to_string(FlutterCrossing::Kind kind) noexcept {
+  switch (kind) {
+    case FlutterCrossing::Kind::kFlutter:
+      return "flutter";
+    case FlutterCrossing::Kind::kRestabilises:
+      return "restabilises";
+    case FlutterCrossing::Kind::kDivergence:
+      return "divergence";
+  }
+  return "?";
 }
 
 }  // namespace brace::aeroelastic

@@ -8,6 +8,7 @@
 
 #include "brace/core/error.hpp"
 #include "brace/io/yaml_input.hpp"
+#include "brace/core/text.hpp"
 #include "io/detail/model_common.hpp"
 #include "io/detail/suggest.hpp"
 
@@ -16,12 +17,7 @@ namespace brace::io {
 namespace {
 using geometry::Spacing;
 
-std::string fmt_number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string fmt_number(double v) { return format_g(v, 10); }
 
 Eigen::Vector3d read_vector(const YamlView& v, Dimension dim) { return detail::read_vector3(v, dim); }
 
@@ -272,18 +268,7 @@ class Reader {
     u.check_keys({"method", "mach", "reference_chord", "reduced_frequencies", "kernel", "strip", "motions"}, errors_);
     errors_.capture([&] {
       const std::string m = u.optional<std::string>("method", "dlm");
-      if (m == "dlm") r.method = UnsteadyInput::Method::kDlm;
-      else if (m == "dlm_quartic") r.method = UnsteadyInput::Method::kDlmQuartic;
-      else if (m == "strip") r.method = UnsteadyInput::Method::kStrip;
-      else if (m == "seed_dlm") r.method = UnsteadyInput::Method::kSeedDlm;
-      else if (m == "dhm") r.method = UnsteadyInput::Method::kDhm;
-      else if (m == "dpm") r.method = UnsteadyInput::Method::kDpm;
-      else {
-        static constexpr std::string_view kMethods[] = {"dlm", "dlm_quartic", "strip", "seed_dlm", "dhm", "dpm"};
-        const auto best = detail::closest_match(m, kMethods);
-        throw u.at("method").error("method must be dlm, dlm_quartic, strip, seed_dlm, dhm or dpm, got '" + m + "'" +
-                                   (best ? ", did you mean '" + *best + "'?" : std::string()));
-      }
+      r.method = detail::read_unsteady_method(u, m);
     });
     errors_.capture([&] {
       r.mach = u.optional<double>("mach", 0.0);
@@ -348,18 +333,6 @@ class Reader {
   std::set<std::string> names_, controls_;
 };
 }  // namespace
-
-std::string to_string(UnsteadyInput::Method m) {
-  switch (m) {
-    case UnsteadyInput::Method::kDlm: return "dlm";
-    case UnsteadyInput::Method::kDlmQuartic: return "dlm_quartic";
-    case UnsteadyInput::Method::kStrip: return "strip";
-    case UnsteadyInput::Method::kSeedDlm: return "seed_dlm";
-    case UnsteadyInput::Method::kDhm: return "dhm";
-    case UnsteadyInput::Method::kDpm: return "dpm";
-  }
-  return "?";
-}
 
 geometry::Mesh build_mesh(const AeroInput& in) {
   try {

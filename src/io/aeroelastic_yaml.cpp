@@ -10,6 +10,7 @@
 #include "brace/aeroelastic/atmosphere.hpp"
 #include "brace/core/error.hpp"
 #include "brace/io/yaml_input.hpp"
+#include "brace/core/text.hpp"
 #include "io/detail/model_common.hpp"
 
 namespace brace::io {
@@ -17,12 +18,7 @@ namespace brace::io {
 namespace {
 using aeroelastic::FlutterMethod;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 // A list of quantities: a sequence ("[50 m/s, 60 m/s]"), a single scalar, or a range map
 // {from, to, step} / {from, to, n} (both ends included; step and n exclusive).
@@ -378,20 +374,7 @@ class Reader {
         errors_);
     errors_.capture([&] {
       const std::string m = v.optional<std::string>("method", "dlm");
-      if (m == "dlm")
-        g.method = GafInput::Method::kDlm;
-      else if (m == "dlm_quartic")
-        g.method = GafInput::Method::kDlmQuartic;
-      else if (m == "strip")
-        g.method = GafInput::Method::kStrip;
-      else if (m == "seed_dlm")
-        g.method = GafInput::Method::kSeedDlm;
-      else if (m == "dhm")
-        g.method = GafInput::Method::kDhm;
-      else if (m == "dpm")
-        g.method = GafInput::Method::kDpm;
-      else
-        throw v.at("method").error("method must be dlm, dlm_quartic, strip, seed_dlm, dhm or dpm, got '" + m + "'");
+      g.method = detail::read_unsteady_method(v, m);
     });
     errors_.capture([&] {
       if (v.has("reference_chord")) {
@@ -475,17 +458,11 @@ class Reader {
         mv.is_sequence() ? mv.as<std::vector<std::string>>() : std::vector<std::string>{mv.as<std::string>()};
     if (methods.empty()) throw mv.error("give at least one method");
     for (const auto& m : methods) {
-      FlutterMethod f;
-      if (m == "pk")
-        f = FlutterMethod::kPK;
-      else if (m == "k")
-        f = FlutterMethod::kK;
-      else if (m == "ke")
-        f = FlutterMethod::kKE;
-      else if (m == "p")
-        f = FlutterMethod::kPRational;
-      else
-        throw mv.error("flutter method must be pk, k, ke or p (p-method on a rational approximation), got '" + m + "'");
+      const std::optional<FlutterMethod> parsed = aeroelastic::parse_flutter_method(m);
+      if (!parsed)
+        throw mv.error("flutter method must be " + aeroelastic::flutter_method_names() +
+                       " (p-method on a rational approximation), got '" + m + "'");
+      const FlutterMethod f = *parsed;
       if (std::find(c.methods.begin(), c.methods.end(), f) != c.methods.end())
         throw mv.error("method '" + m + "' is listed twice");
       c.methods.push_back(f);
@@ -653,37 +630,6 @@ int AeroelasticModesInput::n_model_modes() const {
   return source == Source::kStructure ? options.n_modes : static_cast<int>(points.frequency_hz.size());
 }
 
-std::string to_string(GafInput::Method m) {
-  switch (m) {
-    case GafInput::Method::kDlm:
-      return "dlm";
-    case GafInput::Method::kDlmQuartic:
-      return "dlm_quartic";
-    case GafInput::Method::kStrip:
-      return "strip";
-    case GafInput::Method::kSeedDlm:
-      return "seed_dlm";
-    case GafInput::Method::kDhm:
-      return "dhm";
-    case GafInput::Method::kDpm:
-      return "dpm";
-  }
-  return "?";
-}
-
-std::string flutter_method_name(aeroelastic::FlutterMethod m) {
-  switch (m) {
-    case FlutterMethod::kPK:
-      return "pk";
-    case FlutterMethod::kK:
-      return "k";
-    case FlutterMethod::kKE:
-      return "ke";
-    case FlutterMethod::kPRational:
-      return "p";
-  }
-  return "?";
-}
 
 AeroelasticInput read_aeroelastic_yaml_file(const std::filesystem::path& path, bool required) {
   return Reader(YamlDocument::load_file(path), path.parent_path()).read(path.string(), required);

@@ -21,6 +21,7 @@
 #include "brace/core/error.hpp"
 #include "brace/structure/material.hpp"
 #include "brace/structure/shell.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io {
 
@@ -124,12 +125,7 @@ std::vector<std::pair<int, int>> runs(const structure::DofSet& d) {
   return out;
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+std::string trim(const std::string& s) { return std::string(brace::trim(s)); }
 
 bool parse_int(const std::string& tok, int& v) {
   if (tok.empty()) return false;
@@ -147,16 +143,6 @@ bool parse_double(const std::string& tok, double& v) {
   return *end == '\0' && std::isfinite(v);
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
 
 // The executable as a path, or empty when not found.
 fs::path find_executable(const std::string& name) {

@@ -3,126 +3,37 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cctype>
-#include <chrono>
 #include <set>
 
-#include "brace/aero/doublet_lattice.hpp"
-#include "brace/aero/doublet_point.hpp"
-#include "brace/aero/seed_doublet_lattice.hpp"
-#include "brace/aero/strip_theory.hpp"
 #include "brace/aeroelastic/atmosphere.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
+#include "brace/core/text.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/structure/assembly.hpp"
 
 namespace brace::io {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-using Progress = std::function<void(const std::string&)>;
 using aeroelastic::FlutterMethod;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using aeroelastic::Progress;
 
 InputError located(SourceLocation where, const std::string& source, const std::string& rule) {
   where.file = source;
   return InputError(where, rule);
 }
 
-// The characters of a file name (as the CLI's file_safe): others become '_'.
-std::string file_safe(const std::string& name) {
-  std::string r;
-  for (char c : name) r += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return r;
-}
-
-// The modal model restricted to some of its modes (modes from points with `use`).
-aeroelastic::ModalModel select_modes(const aeroelastic::ModalModel& m, const std::vector<int>& idx) {
-  if (idx.empty()) return m;
-  const auto n = static_cast<Eigen::Index>(idx.size());
-  aeroelastic::ModalModel r;
-  r.structure.mass = Eigen::MatrixXd::Zero(n, n);
-  r.structure.stiffness = Eigen::MatrixXd::Zero(n, n);
-  r.shapes.h.resize(m.shapes.h.rows(), n);
-  r.shapes.dhdx.resize(m.shapes.dhdx.rows(), n);
-  r.shapes.h_load.resize(m.shapes.h_load.rows(), n);
-  r.frequency_hz.resize(n);
-  for (Eigen::Index c = 0; c < n; ++c) {
-    const int i = idx[static_cast<std::size_t>(c)];
-    for (Eigen::Index d = 0; d < n; ++d) {
-      r.structure.mass(c, d) = m.structure.mass(i, idx[static_cast<std::size_t>(d)]);
-      r.structure.stiffness(c, d) = m.structure.stiffness(i, idx[static_cast<std::size_t>(d)]);
-    }
-    r.shapes.h.col(c) = m.shapes.h.col(i);
-    r.shapes.dhdx.col(c) = m.shapes.dhdx.col(i);
-    r.shapes.h_load.col(c) = m.shapes.h_load.col(i);
-    r.frequency_hz[c] = m.frequency_hz[i];
-    r.mode_index.push_back(m.mode_index[static_cast<std::size_t>(i)]);
-  }
-  return r;
-}
-
-// Q(k) of strip theory: the strip loads of every mode in every mode's strip motion.
-aeroelastic::GafTable strip_gaf(const geometry::Mesh& mesh, const aeroelastic::ModalShapes& s,
-                                const std::vector<double>& ks, double mach, double b, const aero::ReferenceValues& ref,
-                                aero::StripTheoryOptions so) {
-  std::vector<aero::MotionSamples> samples;
-  std::vector<std::string> names;
-  for (int j = 0; j < s.n_mode(); ++j) {
-    samples.push_back({s.h.col(j), s.dhdx.col(j), s.h_load.col(j)});
-    names.push_back("mode " + std::to_string(j + 1));
-  }
-  aero::UnsteadyOptions uo;
-  uo.reference_semichord = b;
-  uo.reference = ref;
-  so.mach = mach;
-  aeroelastic::GafTable t;
-  t.mach = mach;
-  t.reference_semichord = b;
-  t.k = ks;
-  for (double k : ks) t.q.push_back(aero::strip_theory_loads(mesh, k, samples, names, uo, so).gaf);
-  t.validate();
-  return t;
-}
-
-// D(k) of the chosen doublet method at every k of the table.
-std::vector<Eigen::MatrixXcd> aic_set(const geometry::Mesh& mesh, const GafInput& g, double mach, double b,
-                                      const Progress& say) {
-  const std::vector<double>& ks = g.reduced_frequencies;
-  const auto t0 = Clock::now();
-  std::vector<Eigen::MatrixXcd> out;
-  if (g.method == GafInput::Method::kDlm || g.method == GafInput::Method::kDlmQuartic) {
-    aero::DlmOptions d;
-    d.mach = mach;
-    d.reference_semichord = b;
-    d.integrals = g.integrals;
-    d.approximation = g.method == GafInput::Method::kDlmQuartic ? aero::DlmOptions::Approximation::kQuartic
-                                                                : aero::DlmOptions::Approximation::kQuadratic;
-    out = aero::doublet_lattice_aic_set(mesh, ks, d);  // shares the geometry and the steady part over k
-    say(fmt::format("M {}: {} AIC matrices ({} x {}) in {:.2f} s", mach, ks.size(), mesh.n_panel(), mesh.n_panel(),
-                    seconds_since(t0)));
-    return out;
-  }
-  for (std::size_t i = 0; i < ks.size(); ++i) {
-    const auto t1 = Clock::now();
-    if (g.method == GafInput::Method::kSeedDlm) {
-      aero::SeedDlmOptions o;
-      o.mach = mach, o.reference_semichord = b, o.gauss_points = g.gauss_points, o.integrals = g.integrals;
-      out.push_back(aero::seed_doublet_lattice_aic(mesh, ks[i], o));
-    } else if (g.method == GafInput::Method::kDhm) {
-      aero::DhmOptions o;
-      o.mach = mach, o.reference_semichord = b, o.integrals = g.integrals;
-      out.push_back(aero::doublet_hybrid_aic(mesh, ks[i], o));
-    } else {
-      aero::DpmOptions o;
-      o.mach = mach, o.reference_semichord = b, o.integrals = g.integrals;
-      out.push_back(aero::doublet_point_aic(mesh, ks[i], o));
-    }
-    say(fmt::format("M {}: AIC {}/{} at k = {} ({} panels), {:.2f} s", mach, i + 1, ks.size(), ks[i], mesh.n_panel(),
-                    seconds_since(t1)));
-  }
-  return out;
+// The unsteady method of the `gaf` section.
+aero::UnsteadyAeroOptions unsteady_options(const GafInput& g, const FlutterReference& ref) {
+  aero::UnsteadyAeroOptions o;
+  o.method = g.method;
+  o.reference_semichord = ref.semichord;
+  o.integrals = g.integrals;
+  o.gauss_points = g.gauss_points;
+  o.strip = g.strip;
+  o.reference = ref.aero;
+  return o;
 }
 
 // One solve of a condition: its labels (a FlutterCase without result) and its velocities (TAS).
@@ -138,7 +49,7 @@ std::vector<Solve> plan_solves(const AeroelasticInput& ae, const std::vector<int
   for (const auto& c : ae.flutter)
     for (FlutterMethod m : c.methods) {
       const bool velocity_method = m == FlutterMethod::kPK || m == FlutterMethod::kPRational;
-      const std::string base = fmt::format("{}_M{:g}_{}", flutter_method_name(m), c.mach, file_safe(c.name));
+      const std::string base = fmt::format("{}_M{:g}_{}", aeroelastic::to_string(m), c.mach, file_safe(c.name));
       auto add = [&](Solve s, const std::string& suffix) {
         s.condition = &c;
         FlutterCase& l = s.labels;
@@ -174,7 +85,7 @@ std::vector<Solve> plan_solves(const AeroelasticInput& ae, const std::vector<int
 // Step 1, modes from the structure: solve_modes, spline transfer, modal model.
 void modes_from_structure(const AeroelasticInput& ae, const geometry::Mesh& mesh, const StructureInput& st,
                           FlutterChainResult& run, const Progress& say) {
-  auto t0 = Clock::now();
+  Stopwatch watch;
   const structure::AssembledModel am(st.model);
   const structure::ModesOptions& mo = ae.modes.options;
   if (!mo.preload_case.empty()) {
@@ -192,16 +103,15 @@ void modes_from_structure(const AeroelasticInput& ae, const geometry::Mesh& mesh
     throw located(ae.modes.location, ae.source,
                   fmt::format("modes: {} modes requested but the structure gives {} ({}: {})", needed, n_got,
                               brace::to_string(modes.status), modes.message));
-  run.seconds.modes = seconds_since(t0);
+  run.seconds.modes = watch.restart();
   say(fmt::format("modes: {} by {}{} in {:.2f} s", n_got, modes.method,
                   mo.preload_case.empty() ? "" : ", preloaded by '" + mo.preload_case + "'", run.seconds.modes));
-  t0 = Clock::now();
   const aeroelastic::SplineTransfer transfer = build_spline_transfer(ae, mesh, st);
   say(fmt::format("spline transfer: {} splines, {} boxes, {} nodes in {:.2f} s", transfer.spline_names.size(),
-                  transfer.n_panel, transfer.n_node, seconds_since(t0)));
+                  transfer.n_panel, transfer.n_node, watch.seconds()));
   run.spline_names = transfer.spline_names;
   run.modal_model = aeroelastic::modal_model_from_modes(modes, transfer, ae.modes.selected);
-  run.seconds.splines = seconds_since(t0);
+  run.seconds.splines = watch.seconds();
 }
 
 }  // namespace
@@ -242,20 +152,19 @@ FlutterChainResult run_flutter_chain(const FlutterChainInput& in, const Progress
     throw InputError({in.path, 0, 0, "aeroelastic.modes"}, "modes from the structure, but the model has no 'nodes'");
   FlutterChainResult run;
   run.reference = flutter_reference(ae, *in.aero, mesh);
-  const double b = run.reference.semichord;
 
   // 1. modes
   if (from_structure) {
     modes_from_structure(ae, mesh, *in.structure, run, say);
   } else {
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     try {
       run.modal_model = aeroelastic::modal_model_from_points(ae.modes.points, mesh);
     } catch (const ArgumentError& e) {
       throw located(ae.modes.location, ae.source, std::string("modes: ") + e.what());
     }
-    run.modal_model = select_modes(run.modal_model, ae.modes.selected);
-    run.seconds.modes = seconds_since(t0);
+    run.modal_model = aeroelastic::select_modes(run.modal_model, ae.modes.selected);
+    run.seconds.modes = watch.seconds();
   }
   aeroelastic::ModalModel& mm = run.modal_model;
   mm.structure.structural_damping = ae.damping;
@@ -266,61 +175,52 @@ FlutterChainResult run_flutter_chain(const FlutterChainInput& in, const Progress
       run.notes.push_back(fmt::format("mode {} does not move the boxes (in-plane or not splined): no aerodynamic force",
                                       run.mode_numbers[static_cast<std::size_t>(c)]));
 
-  // 2. one GAF table per Mach (the AICs are computed once and reused by every condition)
-  for (double mach : ae.gaf.mach_numbers) {
-    const auto t0 = Clock::now();
-    if (ae.gaf.method == GafInput::Method::kStrip) {
-      run.gaf[mach] = strip_gaf(mesh, mm.shapes, ae.gaf.reduced_frequencies, mach, b, run.reference.aero, ae.gaf.strip);
-      say(fmt::format("M {}: strip theory GAF ({} strips, {} k) in {:.2f} s", mach, mesh.strips.size(),
-                      ae.gaf.reduced_frequencies.size(), seconds_since(t0)));
-    } else {
-      const auto aic = aic_set(mesh, ae.gaf, mach, b, say);
-      try {
-        run.gaf[mach] =
-            aeroelastic::generalized_aerodynamic_forces(mm.shapes, mesh, aic, ae.gaf.reduced_frequencies, mach, b);
-      } catch (const ArgumentError& e) {
-        throw located(ae.gaf.location, ae.source, std::string("gaf: ") + e.what());
-      }
-    }
-    run.seconds.gaf.push_back(seconds_since(t0));
-  }
-
-  // 3. divergence per Mach
-  if (ae.divergence)
-    for (const auto& [mach, table] : run.gaf) {
-      FlutterChainDivergence d{mach, aeroelastic::solve_divergence(mm.structure, table), {}};
-      for (const auto& c : ae.flutter)
-        if (c.mach == mach)
-          for (double r : c.densities)
-            if (std::find(d.densities.begin(), d.densities.end(), r) == d.densities.end()) d.densities.push_back(r);
-      run.divergence.push_back(std::move(d));
-    }
-
-  // 4. flutter solves
+  // 2-4. Q(k) per Mach, divergence, the flutter solves: the aeroelastic chain
   const std::vector<Solve> solves = plan_solves(ae, run.mode_numbers);
+  aeroelastic::FlutterChainOptions co;
+  co.gaf.aero = unsteady_options(ae.gaf, run.reference);
+  co.gaf.reduced_frequencies = ae.gaf.reduced_frequencies;
+  for (double mach : ae.gaf.mach_numbers) co.tables.push_back({mach, {}, aeroelastic::GafInterpolation::kLinear});
+  co.divergence = ae.divergence;
   for (const Solve& s : solves) {
     const FlutterConditionInput& c = *s.condition;
-    aeroelastic::FlutterOptions o;
-    o.method = s.labels.method;
-    o.velocities = s.velocities;
-    o.densities = s.labels.densities;
-    o.reduced_frequencies = c.reduced_frequencies;
-    o.n_track_modes = c.n_track_modes;
-    o.max_iterations = c.max_iterations;
-    o.tolerance = c.tolerance;
-    const auto t0 = Clock::now();
-    FlutterCase fc = s.labels;
-    try {
-      fc.result = aeroelastic::solve_flutter(mm.structure, run.gaf.at(c.mach), o);
-    } catch (const ArgumentError& e) {
-      throw located(c.location, ae.source, "flutter condition '" + c.name + "': " + e.what());
-    }
-    const aeroelastic::FlutterResult& r = fc.result;
-    run.seconds.cases.push_back(seconds_since(t0));
-    say(fmt::format("[{}/{}] '{}' {} ({}): {} branches x {} points in {:.2f} s: {}", run.cases.size() + 1,
-                    solves.size(), c.name, flutter_method_name(fc.method), describe_atmosphere(fc), r.branches.size(),
-                    r.branches.empty() ? 0 : r.branches.front().points.size(), run.seconds.cases.back(),
-                    brace::to_string(r.status)));
+    aeroelastic::FlutterSolveRequest q;
+    q.mach = c.mach;
+    q.options.method = s.labels.method;
+    q.options.velocities = s.velocities;
+    q.options.densities = s.labels.densities;
+    q.options.reduced_frequencies = c.reduced_frequencies;
+    q.options.n_track_modes = c.n_track_modes;
+    q.options.max_iterations = c.max_iterations;
+    q.options.tolerance = c.tolerance;
+    q.label = fmt::format("'{}' {} ({})", c.name, aeroelastic::to_string(s.labels.method), describe_atmosphere(s.labels));
+    co.solves.push_back(std::move(q));
+  }
+  aeroelastic::FlutterChainResult chain;
+  try {
+    chain = aeroelastic::run_flutter_chain(mm, mesh, co, nullptr, say);
+  } catch (const aeroelastic::FlutterChainError& e) {
+    if (e.stage == aeroelastic::FlutterChainError::Stage::kGaf)
+      throw located(ae.gaf.location, ae.source, std::string("gaf: ") + e.what());
+    const FlutterConditionInput& c = *solves[e.index].condition;
+    throw located(c.location, ae.source, "flutter condition '" + c.name + "': " + e.what());
+  }
+  run.gaf = std::move(chain.gaf);
+  run.seconds.gaf = chain.gaf_seconds;
+  run.seconds.cases = chain.solve_seconds;
+  std::stable_sort(chain.divergence.begin(), chain.divergence.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });  // by Mach, as run.gaf
+  for (auto& [mach, result] : chain.divergence) {
+    FlutterChainDivergence d{mach, std::move(result), {}};
+    for (const auto& c : ae.flutter)
+      if (c.mach == mach)
+        for (double r : c.densities)
+          if (std::find(d.densities.begin(), d.densities.end(), r) == d.densities.end()) d.densities.push_back(r);
+    run.divergence.push_back(std::move(d));
+  }
+  for (std::size_t i = 0; i < solves.size(); ++i) {
+    FlutterCase fc = solves[i].labels;
+    fc.result = std::move(chain.solves[i]);
     run.cases.push_back(std::move(fc));
   }
   return run;

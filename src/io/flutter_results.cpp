@@ -20,19 +20,6 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 bool velocity_sweep(FlutterMethod m) { return m == FlutterMethod::kPK || m == FlutterMethod::kPRational; }
 
-std::string method_name(FlutterMethod m) {
-  switch (m) {
-    case FlutterMethod::kPK:
-      return "pk";
-    case FlutterMethod::kK:
-      return "k";
-    case FlutterMethod::kKE:
-      return "ke";
-    case FlutterMethod::kPRational:
-      return "p";
-  }
-  return "?";
-}
 
 // A table keyed by the sweep step (velocity or k) with one or two values per branch.
 CsvWriter wide_table(const FlutterResult& r, bool frequency) {
@@ -92,18 +79,6 @@ void vectors(std::ostringstream& os, const char* name, const std::vector<Eigen::
 }
 }  // namespace
 
-std::string to_string(FlutterCrossing::Kind kind) {
-  switch (kind) {
-    case FlutterCrossing::Kind::kFlutter:
-      return "flutter";
-    case FlutterCrossing::Kind::kRestabilises:
-      return "restabilises";
-    case FlutterCrossing::Kind::kDivergence:
-      return "divergence";
-  }
-  return "?";
-}
-
 nlohmann::json flutter_case_to_json(const FlutterCase& c) {
   const FlutterResult& r = c.result;
   auto mode_of = [&](int branch_mode) {
@@ -112,7 +87,7 @@ nlohmann::json flutter_case_to_json(const FlutterCase& c) {
   };
   nlohmann::json j{{"condition", c.condition},
                    {"tag", c.tag},
-                   {"method", method_name(c.method)},
+                   {"method", aeroelastic::to_string(c.method)},
                    {"mach", c.mach},
                    {"matched", c.matched},
                    {"equivalent_velocities", c.equivalent},
@@ -125,7 +100,7 @@ nlohmann::json flutter_case_to_json(const FlutterCase& c) {
   if (c.method == FlutterMethod::kPRational) j["rational_fit_error"] = r.rational_fit_error;
   nlohmann::json xs = nlohmann::json::array();
   for (const FlutterCrossing& x : r.crossings)
-    xs.push_back({{"kind", to_string(x.kind)},
+    xs.push_back({{"kind", aeroelastic::to_string(x.kind)},
                   {"branch", x.branch + 1},
                   {"mode", mode_of(r.branches[static_cast<std::size_t>(x.branch)].mode)},
                   {"velocity_m_s", x.velocity},

@@ -6,6 +6,7 @@
 
 #include "brace/core/error.hpp"
 #include "brace/section/hexagonal_box.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io {
 
@@ -113,11 +114,7 @@ struct Reader {
   }
 };
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string num(double v) { return format_g(v, 17); }
 std::string q(double v, const char* unit) { return "\"" + num(v) + " " + unit + "\""; }
 std::string list(const std::vector<double>& v) {
   std::string s = "[";

@@ -49,7 +49,7 @@ json study_table_json(const study::StudyResult& r, const json& provenance) {
              {"aic_sets", r.aic_sets},
              {"points_from_journal", r.n_resumed},
              {"what",
-              "DLM AIC sets (sbw::AicCache keyed by mesh, Mach and k list) shared by all points and cases; "
+              "DLM AIC sets (aero::AicCache keyed by mesh, Mach and k list) shared by all points and cases; "
               "finished points read from the journal"}}}}},
          {"provenance", provenance}};
   if (r.reference)

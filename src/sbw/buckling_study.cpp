@@ -9,17 +9,13 @@
 #include "brace/sbw/reference_analysis.hpp"
 #include "brace/structure/assembly.hpp"
 #include "brace/structure/static_analysis.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::sbw {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 // The wing node nearest to the station y (the generator puts one exactly at the junction).
 structure::NodeId nearest_wing_node(const SbwModel& m, double y) {

@@ -7,16 +7,12 @@
 
 #include "brace/core/error.hpp"
 #include "brace/section/double_plate.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::sbw {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) {
   throw ArgumentError("SbwConfiguration." + field + " = " + num(value) + ": " + rule);

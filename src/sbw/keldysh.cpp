@@ -7,10 +7,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "brace/aero/strip_theory.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/divergence.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 #include "brace/structure/assembly.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 
@@ -23,12 +24,7 @@ constexpr double kFootM = 0.3048;
 constexpr double kSlugKg = 14.59390293720636;  // lbf s^2 / ft
 constexpr double kLbfN = 4.4482216152605;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 void require(bool ok, const std::string& what, double value, const std::string& rule) {
   if (!ok) throw ArgumentError(what + " must be " + rule + ", got " + num(value));
@@ -42,29 +38,17 @@ std::vector<double> default_ks() {
   return k;
 }
 
-// Q(k) of strip theory for the modal shapes (virtual work of the strip loads, unsteady_loads.hpp).
+// Q(k) of strip theory (incompressible, no 3-D correction) for the modal shapes.
 aeroelastic::GafTable strip_table(const geometry::Mesh& mesh, const aeroelastic::ModalShapes& s,
                                   const std::vector<double>& ks, double b, const KeldyshWing& w) {
-  std::vector<aero::MotionSamples> samples;
-  std::vector<std::string> names;
-  samples.reserve(static_cast<std::size_t>(s.n_mode()));
-  for (int j = 0; j < s.n_mode(); ++j) {
-    samples.push_back({s.h.col(j), s.dhdx.col(j), s.h_load.col(j)});
-    names.push_back("q" + std::to_string(j + 1));
-  }
-  aero::UnsteadyOptions uo;
-  uo.reference_semichord = b;
-  uo.reference.area = w.semi_span * w.chord;
-  uo.reference.chord = w.chord;
-  uo.reference.span = w.semi_span;
-  const aero::StripTheoryOptions so;  // incompressible, no 3-D correction
-  aeroelastic::GafTable t;
-  t.mach = 0.0;
-  t.reference_semichord = b;
-  t.k = ks;
-  for (double k : ks) t.q.push_back(aero::strip_theory_loads(mesh, k, samples, names, uo, so).gaf);
-  t.validate();
-  return t;
+  aeroelastic::GafOptions go;
+  go.aero.method = aero::UnsteadyMethod::kStrip;
+  go.aero.reference_semichord = b;
+  go.aero.reference.area = w.semi_span * w.chord;
+  go.aero.reference.chord = w.chord;
+  go.aero.reference.span = w.semi_span;
+  go.reduced_frequencies = ks;
+  return aeroelastic::gaf_table(s, mesh, 0.0, go);
 }
 
 }  // namespace
@@ -301,13 +285,12 @@ KeldyshResult solve_keldysh(const KeldyshWing& w, const std::optional<StrutSuppo
   }
   r.pk = aeroelastic::solve_flutter(mm.structure, gaf, fo);
   if (r.pk.status == Status::kNotConverged) worse(r.pk.status, "PK: " + r.pk.message);
-  for (const auto& x : r.pk.crossings)
-    if (x.kind == aeroelastic::FlutterCrossing::Kind::kFlutter && x.frequency_hz > 0.0) {
-      r.flutter_speed = x.velocity;
-      r.flutter_frequency = 2.0 * kPi * x.frequency_hz;
-      r.flutter_branch = r.pk.branches[static_cast<std::size_t>(x.branch)].mode;
-      break;
-    }
+  const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(r.pk, 0.0);  // oscillatory only
+  if (x.flutter) {
+    r.flutter_speed = x.flutter->velocity;
+    r.flutter_frequency = 2.0 * kPi * x.flutter->frequency_hz;
+    r.flutter_branch = x.flutter_mode;
+  }
 
   // 3. The critical instability.
   if (r.flutter_speed && (!r.divergence_speed || *r.flutter_speed <= *r.divergence_speed)) {

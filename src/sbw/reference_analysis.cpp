@@ -5,24 +5,25 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <sstream>
 
 #include "brace/aero/doublet_lattice.hpp"
 #include "brace/aero/vortex_lattice.hpp"
 #include "brace/aeroelastic/atmosphere.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/aeroelastic/spline.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/structure/assembly.hpp"
 
 namespace brace::sbw {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
+double since(Clock::time_point t) { return seconds_since(t); }
 
 std::vector<double> default_velocities() {
   std::vector<double> v;
@@ -34,110 +35,7 @@ std::vector<double> default_ks() {
   return {0.0, 0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.13, 0.16, 0.2, 0.25, 0.3, 0.4, 0.6, 0.9, 1.2};
 }
 
-void push(std::vector<double>& key, const Eigen::Vector3d& v) { key.insert(key.end(), {v.x(), v.y(), v.z()}); }
-
-// Everything doublet_lattice_aic_set reads, as one vector compared bit for bit.
-std::vector<double> aic_key(const geometry::Mesh& mesh, const std::vector<double>& ks, const aero::DlmOptions& o) {
-  std::vector<double> key;
-  key.reserve(mesh.panels.size() * 26 + ks.size() + 8);
-  key.insert(key.end(), {static_cast<double>(mesh.symmetry), static_cast<double>(mesh.panels.size()), o.mach,
-                         o.reference_semichord, static_cast<double>(o.integrals),
-                         static_cast<double>(o.decaying_integrals), static_cast<double>(o.approximation),
-                         static_cast<double>(ks.size())});
-  key.insert(key.end(), ks.begin(), ks.end());
-  for (const auto& p : mesh.panels) {
-    for (const auto& c : p.corners) push(key, c);
-    push(key, p.vortex_a);
-    push(key, p.vortex_b);
-    push(key, p.control_point);
-    push(key, p.normal);
-    push(key, p.geometric_normal);
-    key.insert(key.end(), {p.area, p.chord, p.width, p.x_over_c});
-  }
-  return key;
-}
-
-std::uint64_t fnv1a(const std::vector<double>& key) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (double d : key) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &d, sizeof bits);
-    for (int i = 0; i < 8; ++i) {
-      h ^= (bits >> (8 * i)) & 0xffU;
-      h *= 1099511628211ULL;
-    }
-  }
-  return h;
-}
-
 }  // namespace
-
-struct AicCache::Entry {
-  std::vector<double> key;
-  std::mutex computing;
-  std::shared_ptr<const AicSet> value;
-};
-
-std::shared_ptr<const AicCache::AicSet> AicCache::get(const geometry::Mesh& mesh, const std::vector<double>& ks,
-                                                      const aero::DlmOptions& options) {
-  std::vector<double> key = aic_key(mesh, ks, options);
-  const std::uint64_t h = fnv1a(key);
-  std::shared_ptr<Entry> entry;
-  std::unique_lock<std::mutex> own;
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    auto& bucket = entries_[h];
-    for (const auto& e : bucket)
-      if (e->key.size() == key.size() && std::memcmp(e->key.data(), key.data(), key.size() * sizeof(double)) == 0) {
-        entry = e;
-        break;
-      }
-    if (entry) {
-      ++hits_;
-    } else {
-      ++misses_;
-      entry = std::make_shared<Entry>();
-      entry->key = std::move(key);
-      own = std::unique_lock<std::mutex>(entry->computing);  // taken before the entry is visible
-      bucket.push_back(entry);
-    }
-  }
-  if (own.owns_lock()) {
-    try {
-      entry->value = std::make_shared<const AicSet>(aero::doublet_lattice_aic_set(mesh, ks, options));
-    } catch (...) {
-      own.unlock();
-      const std::lock_guard<std::mutex> lock(mutex_);
-      auto& bucket = entries_[h];
-      bucket.erase(std::remove(bucket.begin(), bucket.end(), entry), bucket.end());
-      throw;
-    }
-    return entry->value;
-  }
-  const std::lock_guard<std::mutex> wait(entry->computing);  // until the computing thread is done
-  if (!entry->value) return get(mesh, ks, options);           // it failed: compute (and fail) here
-  return entry->value;
-}
-
-long AicCache::hits() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return hits_;
-}
-long AicCache::misses() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return misses_;
-}
-std::size_t AicCache::size() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  std::size_t n = 0;
-  for (const auto& [h, b] : entries_) n += b.size();
-  return n;
-}
-void AicCache::clear() {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  entries_.clear();
-  hits_ = misses_ = 0;
-}
 
 void ReferenceOptions::validate() const {
   generator.validate();
@@ -202,14 +100,13 @@ namespace {
 
 // Flutter of one structural model: GAF at `mach`, PK (and K) at the analysis density.
 void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel& mm, double mach, double rho,
-                double b, const ReferenceOptions& o, AicCache& cache) {
+                double b, const ReferenceOptions& o, aero::AicCache& cache) {
   c.mach = mach;
-  aero::DlmOptions dlm;
-  dlm.mach = mach;
-  dlm.reference_semichord = b;
-  const std::vector<double> ks = o.reduced_frequencies.empty() ? default_ks() : o.reduced_frequencies;
-  const auto aic = cache.get(m.mesh, ks, dlm);
-  const aeroelastic::GafTable gaf = aeroelastic::generalized_aerodynamic_forces(mm.shapes, m.mesh, *aic, ks, mach, b);
+  aeroelastic::GafOptions go;
+  go.aero.method = aero::UnsteadyMethod::kDlm;
+  go.aero.reference_semichord = b;
+  go.reduced_frequencies = o.reduced_frequencies.empty() ? default_ks() : o.reduced_frequencies;
+  const aeroelastic::GafTable gaf = aeroelastic::gaf_table(mm.shapes, m.mesh, mach, go, &cache);
   aeroelastic::FlutterOptions fo;
   fo.method = aeroelastic::FlutterMethod::kPK;
   fo.velocities = o.velocities.empty() ? default_velocities() : o.velocities;
@@ -222,31 +119,22 @@ void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel
     for (double k = 1.0; k >= 0.02 - 1e-12; k -= 0.0025) ko.reduced_frequencies.push_back(k);
     c.k = aeroelastic::solve_flutter(mm.structure, gaf, ko);
   }
+  const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(c.pk);
   c.flutter_speed.reset();
   c.flutter_frequency.reset();
   c.divergence_speed.reset();
-  c.flutter_branch = -1;
-  for (const auto& x : c.pk.crossings) {
-    if (x.kind == aeroelastic::FlutterCrossing::Kind::kFlutter && !c.flutter_speed) {
-      c.flutter_speed = x.velocity;
-      c.flutter_frequency = x.frequency_hz;
-      c.flutter_branch = c.pk.branches[x.branch].mode;
-    }
-    if (x.kind == aeroelastic::FlutterCrossing::Kind::kDivergence && !c.divergence_speed)
-      c.divergence_speed = x.velocity;
+  c.flutter_branch = x.flutter_mode;
+  if (x.flutter) {
+    c.flutter_speed = x.flutter->velocity;
+    c.flutter_frequency = x.flutter->frequency_hz;
   }
+  if (x.divergence) c.divergence_speed = x.divergence->velocity;
 }
 
-double quantize(double mach, const ReferenceOptions& o) {
-  double m = std::min(o.mach_limit, mach);
-  if (o.mach_quantum > 0.0) m = std::min(o.mach_limit, o.mach_quantum * std::round(m / o.mach_quantum));
-  return std::max(0.0, m);
-}
-
-// Flutter with the Mach matched to the flutter speed at the analysis altitude (or given): the
-// fixed point M = min(limit, V_f(M) / a), from `guess` (the previous case's Mach saves a step).
+// Flutter with the Mach matched to the flutter speed at the analysis altitude (or given), from
+// `guess` (the previous case's Mach saves a step): aeroelastic::match_mach.
 void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResult& modes, double rho, double a,
-                   double b, double guess, double damping_g, const ReferenceOptions& o, AicCache& cache,
+                   double b, double guess, double damping_g, const ReferenceOptions& o, aero::AicCache& cache,
                    ReferenceResult& out) {
   c.modes = modes;
   // Not solved: the reason goes with the case's status (a reader of c.pk alone sees it), and
@@ -266,63 +154,31 @@ void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResu
                    modes.message + ")");
     return;
   }
-  const auto transfer = aeroelastic::build_spline_transfer(m.mesh, m.model, {}, m.splines);
-  if (transfer.status != Status::kSuccess) {
-    not_solved(transfer.status, "the spline transfer: " + transfer.message);
+  aeroelastic::ModalModelResult mr = aeroelastic::modal_model_for_mesh(modes, m.mesh, m.model, {}, m.splines);
+  if (mr.status != Status::kSuccess) {
+    not_solved(mr.status, "the spline transfer: " + mr.message);
     return;
   }
-  aeroelastic::ModalModel mm = aeroelastic::modal_model_from_modes(modes, transfer);
+  aeroelastic::ModalModel& mm = mr.model;
   if (damping_g > 0.0)  // SbwConfiguration::structural_damping: the same g on every mode
     mm.structure.structural_damping = aeroelastic::DampingTable{{0.0, 1.0e4}, {damping_g, damping_g}};
-  double mach = o.mach ? *o.mach : quantize(guess, o);
-  c.mach_iterations = 0;
-  c.mach_history.clear();
-  bool matched = o.mach.has_value();
-  // The matched Mach solves h(M) = V_f(M) / a - M = 0 on [0, limit]. The first step is the
-  // fixed-point one (M1 = V_f(M0) / a); later steps are secant steps on h through the last two
-  // iterates (superlinear; the plain fixed point M_{n+1} = V_f(M_n) / a contracts only by
-  // |dV_f/dM| / a per step, slow where the flutter speed rises with Mach), falling back to the
-  // fixed-point step when the secant is undefined or leaves [0, limit]. Each step is one AIC set.
-  // (Flutter speeds near the speed of sound, as at sea level for this aircraft, end at the cap.)
-  double prev_mach = 0.0, prev_h = 0.0;
-  bool have_prev = false;
-  for (int it = 0; it < (o.mach ? 1 : o.mach_iterations); ++it) {
-    solve_case(c, m, mm, mach, rho, b, o, cache);
-    ++c.mach_iterations;
-    if (o.mach || !c.flutter_speed) {
-      matched = true;  // nothing to match: given, or no flutter in the range
-      break;
-    }
-    const double x = *c.flutter_speed / a;
-    c.mach_history.emplace_back(mach, x);
-    const double h = x - mach;
-    c.mach_limited = x > o.mach_limit;
-    double next = quantize(x, o);
-    // The first step points upward and its extrapolation reaches the cap: try the cap at once.
-    // If V_f / a >= cap there, the matched Mach is the cap (one set saved per step not taken);
-    // otherwise [M0, cap] brackets the root and the secant steps below stay inside it.
-    if (!have_prev && h > 0.0 && mach < o.mach_limit && x + h >= o.mach_limit) next = o.mach_limit;
-    else if (have_prev && std::abs(h - prev_h) > 1e-12 && !(mach >= o.mach_limit && x >= o.mach_limit)) {
-      const double secant = mach - h * (mach - prev_mach) / (h - prev_h);
-      if (std::isfinite(secant) && secant >= 0.0 && secant <= o.mach_limit) next = quantize(secant, o);
-    }
-    if (std::abs(next - mach) < std::max(0.5 * o.mach_quantum, 1e-3)) {
-      matched = true;
-      break;
-    }
-    prev_mach = mach;
-    prev_h = h;
-    have_prev = true;
-    mach = next;
-  }
-  if (!matched && c.flutter_speed)
-    out.notes.push_back(c.label + ": the matched Mach did not settle in " + std::to_string(o.mach_iterations) +
-                        " iterations (last Q(k) at M " + std::to_string(c.mach) + ", V_f / a = " +
-                        std::to_string(*c.flutter_speed / a) + ")");
-  if (!o.mach && c.flutter_speed && c.mach_limited)
-    out.notes.push_back(c.label + ": the matched Mach V_f / a = " + std::to_string(*c.flutter_speed / a) +
-                        " is above the limit " + std::to_string(o.mach_limit) +
-                        " of the linear doublet lattice (transonic): Q(k) at M " + std::to_string(c.mach));
+  aeroelastic::MatchedMachOptions mo;
+  mo.mach = o.mach;
+  mo.guess = guess;
+  mo.speed_of_sound = a;
+  mo.mach_limit = o.mach_limit;
+  mo.max_iterations = o.mach_iterations;
+  mo.quantum = o.mach_quantum;
+  const aeroelastic::MatchedMachResult r = aeroelastic::match_mach(
+      [&](double mach) {
+        solve_case(c, m, mm, mach, rho, b, o, cache);
+        return c.flutter_speed;
+      },
+      mo);
+  c.mach_iterations = r.evaluations;
+  c.mach_history = r.history;
+  c.mach_limited = r.limited;
+  for (const auto& n : r.notes) out.notes.push_back(c.label + ": " + n);
 }
 
 }  // namespace
@@ -395,8 +251,8 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   r.seconds.emplace_back("modes", since(t0));
   say("modes: f1 = " + std::to_string(m_plain.frequency_hz[0]) + " Hz (with the 1 g preload " +
       std::to_string(m_pre.frequency_hz[0]) + " Hz)");
-  AicCache local;
-  AicCache& cache = options.aic_cache ? *options.aic_cache : local;
+  aero::AicCache local;
+  aero::AicCache& cache = options.aic_cache ? *options.aic_cache : local;
   const long hits0 = cache.hits(), misses0 = cache.misses();
   if (config.compressive_force && options.run_trim && r.trim.status != Status::kSuccess)
     r.notes.push_back("with P Kg: no preload (the trim is " + std::string(to_string(r.trim.status)) +

@@ -9,16 +9,12 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::structure {
 
 namespace {
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 template <class M>
 bool positive_definite(const M& a) {
   if (!a.allFinite()) return false;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::structure {
 
@@ -13,12 +14,7 @@ namespace {
 using Row24 = Eigen::Matrix<double, 1, 24>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 6); }
 
 // One integration point: shape functions and their Cartesian derivatives.
 struct Point {

@@ -10,11 +10,10 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "brace/aero/doublet_lattice.hpp"
 #include "brace/aeroelastic/atmosphere.hpp"
-#include "brace/aeroelastic/modal_model.hpp"
-#include "brace/aeroelastic/spline.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/geometry/lifting_surface.hpp"
 #include "brace/sbw/generator.hpp"
 #include "brace/structure/assembly.hpp"
@@ -25,8 +24,8 @@ namespace atm = brace::aeroelastic;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
+double since(Clock::time_point t) { return seconds_since(t); }
 
 // printf into a std::string (the study module does not link fmt).
 [[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
@@ -276,17 +275,11 @@ struct CaseModel {
   std::optional<double> mach_guess;             // the Mach of this case's last point
 };
 
-double quantize(double mach, const sbw::ReferenceOptions& o) {
-  double m = std::min(o.mach_limit, mach);
-  if (o.mach_quantum > 0.0) m = std::min(o.mach_limit, o.mach_quantum * std::round(m / o.mach_quantum));
-  return std::max(0.0, m);
-}
-
 struct Solver {
   const FlutterEnvelopeOptions& o;
   std::vector<double> ks;
   double b = 0.0;
-  sbw::AicCache& cache;
+  aero::AicCache& cache;
   double last_mach = 0.0;  // of the last matched point of any case: the first guess of a new case
   long gaf_hits = 0, gaf_misses = 0;
 
@@ -297,13 +290,11 @@ struct Solver {
       return it->second;
     }
     ++gaf_misses;
-    aero::DlmOptions dlm;
-    dlm.mach = mach;
-    dlm.reference_semichord = b;
-    const auto aic = cache.get(c.model->mesh, ks, dlm);
-    return c.gaf
-        .emplace(mach, aeroelastic::generalized_aerodynamic_forces(c.modal.shapes, c.model->mesh, *aic, ks, mach, b))
-        .first->second;
+    aeroelastic::GafOptions go;
+    go.aero.method = aero::UnsteadyMethod::kDlm;
+    go.aero.reference_semichord = b;
+    go.reduced_frequencies = ks;
+    return c.gaf.emplace(mach, aeroelastic::gaf_table(c.modal.shapes, c.model->mesh, mach, go, &cache)).first->second;
   }
 
   // PK at one density and DLM Mach; fills the flutter fields of p.
@@ -324,15 +315,14 @@ struct Solver {
     p.status = r.status;
     p.message = r.message;
     p.pk_notes = r.notes;
-    for (const auto& x : r.crossings) {
-      if (x.kind == aeroelastic::FlutterCrossing::Kind::kFlutter && !p.flutter_tas) {
-        p.flutter_tas = x.velocity;
-        p.flutter_eas = x.velocity / to_tas;
-        p.flutter_frequency = x.frequency_hz;
-        p.flutter_mode = r.branches[static_cast<std::size_t>(x.branch)].mode;
-      }
-      if (x.kind == aeroelastic::FlutterCrossing::Kind::kDivergence && !p.divergence_tas) p.divergence_tas = x.velocity;
+    const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(r);
+    if (x.flutter) {
+      p.flutter_tas = x.flutter->velocity;
+      p.flutter_eas = x.flutter->velocity / to_tas;
+      p.flutter_frequency = x.flutter->frequency_hz;
+      p.flutter_mode = x.flutter_mode;
     }
+    if (x.divergence) p.divergence_tas = x.divergence->velocity;
     if (!p.flutter_tas) {
       p.status = Status::kNoSolution;
       p.message = strf("no flutter crossing for EAS %g..%g m/s (TAS %.1f..%.1f m/s) at M %g", o.eas_min,
@@ -349,24 +339,20 @@ struct Solver {
     p.density = req.density;
     p.speed_of_sound = req.speed_of_sound;
     const sbw::ReferenceOptions& ro = o.reference;
-    double mach = quantize(c.mach_guess.value_or(last_mach), ro);
-    p.mach_converged = false;
-    for (int it = 0; it < ro.mach_iterations; ++it) {
-      solve(c, mach, p);
-      ++p.mach_iterations;
-      if (!p.flutter_tas) {
-        p.mach_converged = true;  // nothing to match
-        break;
-      }
-      // Converged when the rounded V_f / a is this Mach or the adjacent quantum (the fixed point
-      // lies between them: |M_dlm - V_f / a| <= 1.5 quanta; a 2-cycle otherwise).
-      const double next = quantize(*p.flutter_tas / req.speed_of_sound, ro);
-      if (std::abs(next - mach) <= std::max(ro.mach_quantum, 1e-3) + 1e-12) {
-        p.mach_converged = true;
-        break;
-      }
-      mach = next;
-    }
+    aeroelastic::MatchedMachOptions mo;  // the matched-Mach loop of every front end
+    mo.guess = c.mach_guess.value_or(last_mach);
+    mo.speed_of_sound = req.speed_of_sound;
+    mo.mach_limit = ro.mach_limit;
+    mo.max_iterations = ro.mach_iterations;
+    mo.quantum = ro.mach_quantum;
+    const aeroelastic::MatchedMachResult m = aeroelastic::match_mach(
+        [&](double mach) {
+          solve(c, mach, p);
+          return p.flutter_tas;
+        },
+        mo);
+    p.mach_iterations = m.evaluations;
+    p.mach_converged = m.matched;
     if (p.flutter_tas) {
       c.mach_guess = p.dlm_mach;
       last_mach = p.dlm_mach;
@@ -426,7 +412,7 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
   ro.run_buckling = false;
   ro.k_method = false;
   ro.cantilever = want_cantilever;
-  auto cache = ro.aic_cache ? ro.aic_cache : std::make_shared<sbw::AicCache>();
+  auto cache = ro.aic_cache ? ro.aic_cache : std::make_shared<aero::AicCache>();
   const long hits0 = cache->hits(), misses0 = cache->misses();
   Solver solver{options, ro.reduced_frequencies.empty() ? default_ks() : ro.reduced_frequencies, 0.0, *cache,
                 config.cruise_mach};
@@ -460,13 +446,14 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
       const sbw::FlutterCase& fc = k == EnvelopeCase::kWithPreload      ? ref.with_preload
                                    : k == EnvelopeCase::kWithoutPreload ? ref.without_preload
                                                                         : ref.cantilever;
-      const auto transfer = aeroelastic::build_spline_transfer(m.mesh, m.model, {}, m.splines);
+      aeroelastic::ModalModelResult mr = aeroelastic::modal_model_for_mesh(fc.modes, m.mesh, m.model, {}, m.splines);
+      const aeroelastic::SplineTransfer& transfer = mr.transfer;
       EnvelopeCurve curve;
       curve.kind = k;
       curve.fuel_mass = fuel;
       curve.label = to_string(k) + ", " + fuel_label;
       curve.requirement = k == EnvelopeCase::kCantilever ? "25.629(b)(2) failure (strut lost)" : "25.629(b)(1) nominal";
-      if (transfer.status != Status::kSuccess || fc.modes.status != Status::kSuccess) {
+      if (mr.status != Status::kSuccess || fc.modes.status != Status::kSuccess) {
         out.notes.push_back(curve.label + ": " +
                             (transfer.status != Status::kSuccess ? "spline transfer " + transfer.message
                                                                  : "modes " + fc.modes.message) +
@@ -483,7 +470,7 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
         out.curves.push_back(std::move(curve));
         continue;
       }
-      models.push_back({k, &m, aeroelastic::modal_model_from_modes(fc.modes, transfer), {}, std::nullopt});
+      models.push_back({k, &m, std::move(mr.model), {}, std::nullopt});
       curve_of.push_back(out.curves.size());
       out.curves.push_back(std::move(curve));
     }

@@ -10,16 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::study {
 
 namespace {
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string num(double v) { return format_g(v, 17); }
 
 double binomial(int n, int k) {
   double r = 1.0;

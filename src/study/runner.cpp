@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/study/mpi_runner.hpp"
 
 // OpenBLAS' thread control, when OpenBLAS is the BLAS linked (weak: absent otherwise).
@@ -26,7 +27,7 @@ namespace brace::study {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) { return seconds_since(t); }
 }  // namespace
 
 SerialKernels::SerialKernels() {
@@ -118,11 +119,11 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
   const std::vector<PointResult> done = detail::check_completed(study, options.completed);
   // share_aic_cache false: a fresh cache per point (point_cache), nothing reused between points.
   const bool share = options.share_aic_cache;
-  const std::shared_ptr<sbw::AicCache> cache = !share              ? nullptr
+  const std::shared_ptr<aero::AicCache> cache = !share              ? nullptr
                                                : options.aic_cache ? options.aic_cache
-                                                                   : std::make_shared<sbw::AicCache>();
+                                                                   : std::make_shared<aero::AicCache>();
   const long hits0 = share ? cache->hits() : 0, misses0 = share ? cache->misses() : 0;
-  const auto point_cache = [&] { return share ? cache : std::make_shared<sbw::AicCache>(); };
+  const auto point_cache = [&] { return share ? cache : std::make_shared<aero::AicCache>(); };
   long own_hits = 0, own_misses = 0;  // without sharing: the sum of the points' own counts
   const Analysis analysis = options.analysis ? options.analysis : default_analysis();
   const int threads = std::max(1, options.threads > 0 ? options.threads : omp_get_max_threads());

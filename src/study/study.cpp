@@ -274,7 +274,7 @@ OutputValue extract_output(const sbw::ReferenceResult& r, std::string_view name,
 
 PointResult evaluate_point(const Study& study, int index, const std::vector<double>& x,
                            std::optional<double> reference_speed, const Analysis& analysis,
-                           const std::shared_ptr<sbw::AicCache>& cache) {
+                           const std::shared_ptr<aero::AicCache>& cache) {
   const auto t0 = std::chrono::steady_clock::now();
   PointResult p;
   p.index = index;

@@ -136,6 +136,13 @@ set_tests_properties(cli.nastran_example PROPERTIES FIXTURES_SETUP nastran_resul
 brace_cli_test(nastran_example_json 0 "\"crossings\": \\[.*\"kind\": \"divergence\".*\"generalized_mass\".*\"sha256\": \"[0-9a-f]+\""
                ${CMAKE_COMMAND} -E cat nastran-results/small_wing.json)
 set_tests_properties(cli.nastran_example_json PROPERTIES FIXTURES_REQUIRED nastran_results)
+# Every method of aero/unsteady_method.hpp's table reaches a deck by its name, with no code of
+# its own in the NASTRAN driver: strip theory (one registration row) on the deck's CAERO1 strips.
+brace_cli_test(nastran_example_strip 0 "aerodynamics strip.*R E A L   E I G E N V A L U E S.*FLUTTER  SUMMARY"
+               ${BRACE_EXE} nastran ${EX}/nastran/small_wing.bdf --aero strip --json nastran-results/small_wing_strip.json
+               --no-plots)
+brace_cli_test(nastran_bad_aero 1 "--aero: dmp not in \\{dlm,dlm_quartic,strip,seed_dlm,dhm,dpm\\}"
+               ${BRACE_EXE} nastran ${EX}/nastran/small_wing.bdf --aero dmp --no-plots)
 brace_cli_test(nastran_export 0 "wrote nastran-results/qhh\\.op4 \\(6 matrices\\).*wrote nastran-results/modes\\.pch \\(6 eigenvectors\\)|wrote nastran-results/modes\\.pch \\(6 eigenvectors\\).*wrote nastran-results/qhh\\.op4 \\(6 matrices\\)"
                ${BRACE_EXE} nastran ${EX}/nastran/small_wing.bdf --quiet --no-plots --op4 nastran-results/qhh.op4
                --punch-modes nastran-results/modes.pch)

@@ -158,9 +158,6 @@ struct RowMember {
                                               const std::vector<RowMember>* row, double kappa, double mach,
                                               KernelIntegrals method);
 
-/// Generalised exponential integral E_n(z) = int_1^inf e^{-z t} t^{-n} dt for n >= 1 and complex
-/// z with Re z >= 0, z != 0 for n = 1 (series for |z| <= 2, continued fraction beyond).
-[[nodiscard]] std::complex<double> exponential_integral(int n, std::complex<double> z);
 
 }  // namespace detail
 

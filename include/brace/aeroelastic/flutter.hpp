@@ -27,7 +27,9 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "brace/aeroelastic/generalized_forces.hpp"
@@ -36,6 +38,16 @@
 namespace brace::aeroelastic {
 
 enum class FlutterMethod { kK, kKE, kPK, kPRational };
+
+/// The one name table of the flutter methods: stable names "pk", "k", "ke", "p" (YAML, JSON,
+/// Python, file tags) and the display names of the one-line report ("K", "KE", "PK",
+/// "p (Roger RFA)").
+[[nodiscard]] const char* to_string(FlutterMethod method) noexcept;
+[[nodiscard]] const char* display_name(FlutterMethod method) noexcept;
+/// The method of a stable name; empty for an unknown name.
+[[nodiscard]] std::optional<FlutterMethod> parse_flutter_method(std::string_view name) noexcept;
+/// "pk, k, ke or p" (for error messages).
+[[nodiscard]] std::string flutter_method_names();
 
 struct FlutterOptions {
   FlutterMethod method = FlutterMethod::kPK;
@@ -90,6 +102,9 @@ struct FlutterCrossing {
   double frequency_hz = 0.0;
   double reduced_frequency = 0.0;
 };
+
+/// "flutter", "restabilises", "divergence".
+[[nodiscard]] const char* to_string(FlutterCrossing::Kind kind) noexcept;
 
 struct FlutterResult {
   Status status = Status::kSuccess;  ///< kNoSolution: no crossing in range; kNotConverged: some PK roots failed (crossings still reported)

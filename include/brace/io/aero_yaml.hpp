@@ -13,6 +13,7 @@
 
 #include "brace/aero/doublet_lattice.hpp"
 #include "brace/aero/strip_theory.hpp"
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aero/unsteady_loads.hpp"
 #include "brace/aero/vortex_lattice.hpp"
 #include "brace/core/error.hpp"
@@ -29,14 +30,7 @@ struct NamedCondition {
 /// The `aerodynamics.unsteady` subsection (docs/model-format.md): the method, Mach number,
 /// reference chord and reduced frequencies of the unsteady matrices, and the prescribed motions.
 struct UnsteadyInput {
-  enum class Method {
-    kDlm,         ///< classic DLM, quadratic numerator (Albano & Rodden 1969)
-    kDlmQuartic,  ///< classic DLM, quartic numerator (Rodden, Taylor & McIntosh 1998)
-    kStrip,       ///< Theodorsen strip theory (aero/strip_theory.hpp)
-    kSeedDlm,     ///< the seed's DLM, Gauss points by seed Table 4.1 (aero/seed_doublet_lattice.hpp)
-    kDhm,         ///< the seed's doublet hybrid method, Table 4.3 (aero/seed_doublet_lattice.hpp)
-    kDpm,         ///< the seed's doublet-point method (aero/doublet_point.hpp)
-  } method = Method::kDlm;
+  aero::UnsteadyMethod method = aero::UnsteadyMethod::kDlm;  ///< aero/unsteady_method.hpp
   double mach = 0.0;                      ///< 0 <= M < 1
   std::optional<double> reference_chord;  ///< REFC [m], k = omega REFC / (2 U); absent: the reference chord
   std::vector<double> reduced_frequencies;  ///< k >= 0, in the order given
@@ -48,8 +42,6 @@ struct UnsteadyInput {
   std::vector<SourceLocation> motion_locations;
 };
 
-/// Stable name of a method as written in the YAML ("dlm", "dlm_quartic", "strip", "seed_dlm", "dhm", "dpm").
-[[nodiscard]] std::string to_string(UnsteadyInput::Method m);
 
 struct AeroInput {
   bool present = true;  ///< false: the file has no aerodynamics section (and required was false)

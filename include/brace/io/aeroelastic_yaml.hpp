@@ -20,6 +20,7 @@
 
 #include "brace/aero/kernel.hpp"
 #include "brace/aero/strip_theory.hpp"
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/flutter.hpp"
 #include "brace/aeroelastic/generalized_forces.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
@@ -68,14 +69,7 @@ struct AeroelasticSplineInput {
 
 /// `aeroelastic.gaf`: the unsteady aerodynamic method and its table (MKAERO1 + AERO).
 struct GafInput {
-  enum class Method {
-    kDlm,         ///< classic DLM, quadratic numerator (aero/doublet_lattice.hpp)
-    kDlmQuartic,  ///< classic DLM, quartic numerator
-    kStrip,       ///< Theodorsen strip theory (aero/strip_theory.hpp)
-    kSeedDlm,     ///< the seed's DLM (aero/seed_doublet_lattice.hpp)
-    kDhm,         ///< the seed's doublet hybrid method
-    kDpm,         ///< the seed's doublet point method (aero/doublet_point.hpp)
-  } method = Method::kDlm;
+  aero::UnsteadyMethod method = aero::UnsteadyMethod::kDlm;  ///< aero/unsteady_method.hpp (strip: Theodorsen strips)
   std::optional<double> reference_chord;    ///< REFC [m]; b = REFC / 2; absent: the aerodynamic reference chord
   std::vector<double> mach_numbers;         ///< each in [0, 1), distinct
   std::vector<double> reduced_frequencies;  ///< strictly increasing, >= 0 (k = omega b / U)
@@ -117,9 +111,6 @@ struct AeroelasticInput {
   SourceLocation location;  ///< of the `aeroelastic` map
 };
 
-/// Stable names as written in the YAML ("dlm", ..., "pk", "k", "ke", "p").
-[[nodiscard]] std::string to_string(GafInput::Method m);
-[[nodiscard]] std::string flutter_method_name(aeroelastic::FlutterMethod m);
 
 /// Reads the `aeroelastic` section (and the CSV of point modes it names, relative to the
 /// YAML's folder). Throws brace::InputErrors (all problems, located), brace::Error if the file

@@ -36,9 +36,6 @@ struct FlutterCase {
   aeroelastic::FlutterResult result;
 };
 
-/// Stable name of a crossing kind: "flutter", "restabilises", "divergence".
-[[nodiscard]] std::string to_string(aeroelastic::FlutterCrossing::Kind kind);
-
 /// {condition, tag, method, mach, matched, equivalent_velocities, densities_kg_m3, altitudes_m,
 /// status, message, report, notes, rational_fit_error, crossings: [{kind, branch (1-based), mode,
 /// velocity_m_s, eas_m_s, density_kg_m3, frequency_hz, reduced_frequency}], branches: [{branch,

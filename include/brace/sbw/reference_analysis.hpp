@@ -23,12 +23,11 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "brace/aero/doublet_lattice.hpp"
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/flutter.hpp"
 #include "brace/aeroelastic/trim.hpp"
 #include "brace/sbw/configuration.hpp"
@@ -36,29 +35,6 @@
 #include "brace/structure/eigen_analysis.hpp"
 
 namespace brace::sbw {
-
-/// Reuse of doublet-lattice AIC sets between analyses (the with/without-P Kg cases of one run,
-/// the points of a study that keep the planform). The key is the exact geometry of every panel
-/// (corners, control points, normals, bit for bit), the symmetry, the reduced frequencies, the
-/// Mach and the other DlmOptions: a hit returns the very matrices a fresh computation would.
-/// Thread-safe; two threads asking for the same missing key compute it once (the second waits).
-class AicCache {
- public:
-  using AicSet = std::vector<Eigen::MatrixXcd>;
-  /// The set of aero::doublet_lattice_aic_set(mesh, ks, options), computed on a miss.
-  [[nodiscard]] std::shared_ptr<const AicSet> get(const geometry::Mesh& mesh, const std::vector<double>& ks,
-                                                  const aero::DlmOptions& options);
-  [[nodiscard]] long hits() const;
-  [[nodiscard]] long misses() const;
-  [[nodiscard]] std::size_t size() const;  ///< sets held
-  void clear();
-
- private:
-  struct Entry;
-  mutable std::mutex mutex_;
-  std::map<std::uint64_t, std::vector<std::shared_ptr<Entry>>> entries_;  // by hash; exact key inside
-  long hits_ = 0, misses_ = 0;
-};
 
 struct ReferenceOptions {
   GeneratorOptions generator;
@@ -68,14 +44,14 @@ struct ReferenceOptions {
   std::optional<double> mach;               ///< DLM Mach; empty: matched to the flutter speed at the altitude
   int mach_iterations = 6;                  ///< for the matched Mach (fixed point, |dM| < 1e-3)
   /// The matched Mach is rounded to a multiple of this (0: not rounded, the default), so that
-  /// cases and study points whose flutter Mach agree to it share one AIC set (AicCache). The
+  /// cases and study points whose flutter Mach agree to it share one AIC set (aero::AicCache). The
   /// price is a step in V_f: near M 0.94 on the reference aircraft V_f moves by about 0.7 %
   /// per 0.005 of Mach (330.25 m/s at M 0.9413, 334.62 at 0.95, without P Kg), so rounding
   /// makes V_f(parameter) a staircase; keep 0 for response surfaces and sensitivities.
   double mach_quantum = 0.0;
   double mach_limit = 0.95;                 ///< cap of the matched Mach (beyond it the linear DLM is not valid)
   /// Shared between runs (a study); empty: a cache local to the run (still shared by its cases).
-  std::shared_ptr<AicCache> aic_cache;
+  std::shared_ptr<aero::AicCache> aic_cache;
   bool run_trim = true;      ///< trim at the cruise condition (without it: no preload, no strut force)
   bool run_buckling = true;  ///< buckling factor of the trimmed forces (needs run_trim)
   bool run_flutter = true;   ///< modes are always computed; GAF + flutter only with this

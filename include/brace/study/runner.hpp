@@ -11,7 +11,7 @@
 /// (when OpenBLAS is linked) and max active levels 1; the previous values are restored after.
 /// Each point's arithmetic is therefore the same whatever the thread (or rank) count: the
 /// table is bit-identical for 1, 2, ... threads. An AIC cache hit returns the matrices a fresh
-/// computation would (sbw::AicCache), so reuse does not change results either.
+/// computation would (aero::AicCache), so reuse does not change results either.
 ///
 /// Restart: `completed` holds finished points (from the journal, results.hpp); they are not
 /// recomputed. `on_point` is called for each newly finished point, one at a time (under a
@@ -52,9 +52,9 @@ struct RunnerOptions {
   std::function<bool(const PointResult&)> on_point;
   std::function<void(const Progress&)> progress;
   Analysis analysis;                         ///< empty: default_analysis()
-  std::shared_ptr<sbw::AicCache> aic_cache;  ///< empty: a new cache for the run
+  std::shared_ptr<aero::AicCache> aic_cache;  ///< empty: a new cache for the run
   /// false: no reuse between points (to measure what reuse saves): every point gets its own
-  /// fresh sbw::AicCache (aic_cache is then unused); the cases of one point (with / without
+  /// fresh aero::AicCache (aic_cache is then unused); the cases of one point (with / without
   /// P Kg) still share theirs. StudyResult's AIC counts are then the sums of the points' own.
   bool share_aic_cache = true;
 };

@@ -111,6 +111,6 @@ struct OutputValue {
 /// message (brace::Error and std::exception alike).
 [[nodiscard]] PointResult evaluate_point(const Study& study, int index, const std::vector<double>& x,
                                          std::optional<double> reference_speed, const Analysis& analysis,
-                                         const std::shared_ptr<sbw::AicCache>& cache);
+                                         const std::shared_ptr<aero::AicCache>& cache);
 
 }  // namespace brace::study

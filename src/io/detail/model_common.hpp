@@ -4,7 +4,11 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/io/yaml_input.hpp"
+#include "io/detail/suggest.hpp"
 
 namespace brace::io::detail {
 
@@ -22,6 +26,17 @@ inline void check_top_level(const YamlView& root, ErrorCollector& errors) {
     if (version != 1)
       throw root.at("brace").error("format version " + std::to_string(version) + " is not known (this brace reads 1)");
   });
+}
+
+// The unsteady method named `name` at v's key "method" (aero/unsteady_method.hpp's table), or an
+// error listing the names, with a "did you mean".
+inline aero::UnsteadyMethod read_unsteady_method(const YamlView& v, const std::string& name) {
+  if (const auto m = aero::parse_unsteady_method(name)) return *m;
+  std::vector<std::string_view> names;
+  for (const auto& info : aero::unsteady_methods()) names.push_back(info.name);
+  const auto best = closest_match(name, names);
+  throw v.at("method").error("method must be " + aero::unsteady_method_names() + ", got '" + name + "'" +
+                             (best ? ", did you mean '" + *best + "'?" : std::string()));
 }
 
 // A 3-vector of quantities, each element with its own unit.

@@ -5,23 +5,15 @@
 #include <string_view>
 
 #include "brace/io/nastran/value.hpp"
+#include "brace/core/text.hpp"
 #include "io/detail/suggest.hpp"
 
 namespace brace::io::nastran {
 
 namespace {
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string upper(std::string_view s) { return to_upper(s); }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
 
 // Splits "NAME rest" at the first character that is not a letter, digit or underscore.
 std::pair<std::string, std::string_view> split_word(std::string_view s) {

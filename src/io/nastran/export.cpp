@@ -12,6 +12,7 @@
 #include "brace/core/error.hpp"
 #include "brace/io/nastran/writer.hpp"
 #include "brace/structure/material.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io::nastran {
 
@@ -24,12 +25,7 @@ constexpr SetId kSpcSet{1};
 constexpr SetId kEigrlSet{1};
 constexpr int kMaxStations = 11;  // ends A and B and NASTRAN's 9 intermediate stations
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 10); }
 
 Vec3 vec3(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 

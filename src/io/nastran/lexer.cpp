@@ -1,4 +1,5 @@
 #include "brace/io/nastran/lexer.hpp"
+#include "brace/core/text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -40,11 +41,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string upper(std::string_view s) { return to_upper(s); }
 
 bool starts_with_ci(std::string_view s, std::string_view prefix) {
   if (s.size() < prefix.size()) return false;

@@ -15,6 +15,7 @@
 #include "brace/io/nastran/lexer.hpp"
 #include "brace/io/nastran/value.hpp"
 #include "brace/io/results.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io::nastran {
 
@@ -39,11 +40,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string upper(std::string_view s) { return to_upper(s); }
 
 // Fortran 1P,Ew.d: one digit before the point, d after, the exponent as E+dd, or +ddd
 // without the E when it needs three digits (so the field keeps its width w = d + 7).

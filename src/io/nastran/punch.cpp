@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "brace/io/nastran/value.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io::nastran {
 
@@ -36,11 +37,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string upper(std::string_view s) { return to_upper(s); }
 
 std::string_view columns(std::string_view line, std::size_t begin, std::size_t width) {
   if (begin >= line.size()) return {};

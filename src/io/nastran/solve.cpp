@@ -4,38 +4,23 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <ostream>
 #include <set>
 #include <sstream>
 
-#include "brace/aero/doublet_lattice.hpp"
-#include "brace/aero/seed_doublet_lattice.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
+#include "brace/core/timing.hpp"
 #include "brace/io/nastran/op4.hpp"
 #include "brace/io/results.hpp"
 #include "brace/structure/assembly.hpp"
 
 namespace brace::io::nastran {
 
-const char* to_string(DeckAerodynamics a) noexcept {
-  switch (a) {
-    case DeckAerodynamics::kDlm:
-      return "dlm";
-    case DeckAerodynamics::kDlmQuartic:
-      return "dlm_quartic";
-    case DeckAerodynamics::kSeedDlm:
-      return "seed_dlm";
-  }
-  return "?";
-}
-
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 InputErrors one_error(const Deck& deck, CardSource s, const std::string& path, const std::string& rule) {
   return InputErrors({InputError(deck.bulk.locate(s, path), rule)});
@@ -175,21 +160,6 @@ aeroelastic::DampingTable damping_table(const Deck& deck, int sdamp, std::vector
   return t;
 }
 
-std::vector<Eigen::MatrixXcd> aic_set(const geometry::Mesh& mesh, const std::vector<double>& ks, double mach, double b,
-                                      DeckAerodynamics method) {
-  if (method == DeckAerodynamics::kSeedDlm) {
-    aero::SeedDlmOptions o;
-    o.mach = mach;
-    o.reference_semichord = b;
-    return aero::seed_doublet_lattice_aic_set(mesh, ks, o);
-  }
-  aero::DlmOptions o;
-  o.mach = mach;
-  o.reference_semichord = b;
-  if (method == DeckAerodynamics::kDlmQuartic) o.approximation = aero::DlmOptions::Approximation::kQuartic;
-  return aero::doublet_lattice_aic_set(mesh, ks, o);
-}
-
 aeroelastic::FlutterMethod flutter_method(const std::string& m) {
   if (m == "K") return aeroelastic::FlutterMethod::kK;
   if (m == "KE") return aeroelastic::FlutterMethod::kKE;
@@ -265,7 +235,7 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
   for (const SubcaseRequest& req : requests) {
     DeckSubcaseResult sr;
     sr.request = req;
-    auto t0 = Clock::now();
+    Stopwatch watch;
     auto& ts = structures[req.spc_set];
     if (!ts) {
       std::vector<Note> structure_notes;
@@ -318,13 +288,13 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
     }
     sr.mode_table = mode_table(am, sr.modes, mr, deck);
     for (const auto& n : am.model().nodes) sr.grid_ids.push_back(n.id.value);
-    sr.seconds_modes = since(t0);
+    sr.seconds_modes = watch.seconds();
     progress(fmt::format("subcase {}: {} modes of {} free DOFs in {:.3f} s", req.id, sr.mode_table.size(), n_free,
                          sr.seconds_modes));
 
     if (out.solution == Solution::kFlutter && req.flutter) {
       const FlutterRequest& fq = *req.flutter;
-      t0 = Clock::now();
+      watch.restart();
       if (!aero) aero = std::make_unique<TranslatedAero>(translate_aero(deck, *ts, out.notes));
       out.n_box = aero->mesh.n_panel();
       const auto transfer =
@@ -371,10 +341,12 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
         case_notes.push_back(
             "Q(k) interpolated piecewise linearly in k (k-interpolation linear), not by NASTRAN's "
             "PK linear spline");
-      // One GAF table per Mach.
-      std::map<double, aeroelastic::GafTable> tables;
+      // The aeroelastic chain: one Q(k) table per Mach (MKAERO's k), then every flutter solve.
+      aeroelastic::FlutterChainOptions co;
+      co.gaf.aero.method = options.aerodynamics;
+      co.gaf.aero.reference_semichord = b;
       for (double mach : fq.machs) {
-        if (tables.count(mach)) continue;
+        if (std::any_of(co.tables.begin(), co.tables.end(), [&](const auto& t) { return t.mach == mach; })) continue;
         double used = mach;
         const std::vector<double> ks = mkaero_ks(deck.bulk, mach, used);
         if (ks.size() < 2)
@@ -386,28 +358,21 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
               fmt::format("Mach {:g} is not on MKAERO; its AIC is computed at Mach {:g} with the "
                           "reduced frequencies of MKAERO Mach {:g}",
                           mach, mach, used));
-        const auto ta = Clock::now();
-        const auto aic = aic_set(aero->mesh, ks, mach, b, options.aerodynamics);
-        aeroelastic::GafTable& table = tables[mach];
-        table = aeroelastic::generalized_aerodynamic_forces(mm.shapes, aero->mesh, aic, ks, mach, b);
+        aeroelastic::GafRequest t{mach, ks, aeroelastic::GafInterpolation::kLinear};
         if (pk_family) {
-          table.interpolation = options.pk_interpolation;
-          if (table.interpolation == aeroelastic::GafInterpolation::kBeamSpline && !(ks.front() > 0.0)) {
-            table.interpolation = aeroelastic::GafInterpolation::kLinear;
+          t.interpolation = options.pk_interpolation;
+          if (t.interpolation == aeroelastic::GafInterpolation::kBeamSpline && !(ks.front() > 0.0)) {
+            t.interpolation = aeroelastic::GafInterpolation::kLinear;
             case_notes.push_back(
                 fmt::format("MKAERO k = 0 at Mach {:g}: NASTRAN's PK spline of Im Q / k needs k > 0; "
                             "Q(k) interpolated piecewise linearly",
                             used));
           }
         }
-        sr.gaf.push_back(table);
-        progress(fmt::format("subcase {}: Q(k) at Mach {:g}, {} boxes, {} reduced frequencies by {} in {:.3f} s",
-                             req.id, mach, aero->mesh.n_panel(), ks.size(), to_string(options.aerodynamics),
-                             since(ta)));
+        co.tables.push_back(std::move(t));
       }
-      sr.seconds_aero = since(t0);
-      t0 = Clock::now();
       const double rhoref = aero->reference_density;
+      std::vector<DeckFlutterCase> cases;
       auto solve = [&](double mach, std::vector<double> ratios, std::vector<double> values) {
         DeckFlutterCase c;
         c.subcase = req.id;
@@ -418,7 +383,9 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
         c.vref = out.params.vref;
         c.reference_density = rhoref;
         c.notes = case_notes;
-        aeroelastic::FlutterOptions fo;
+        aeroelastic::FlutterSolveRequest q;
+        q.mach = mach;
+        aeroelastic::FlutterOptions& fo = q.options;
         fo.method = flutter_method(fq.method);
         if (options.p_method && fo.method == aeroelastic::FlutterMethod::kPK) {
           fo.method = aeroelastic::FlutterMethod::kPRational;
@@ -433,8 +400,9 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
         }
         if (!pk_family && fq.imeth != "L")
           c.notes.push_back("IMETH " + fq.imeth + ": brace interpolates Q(k) piecewise linearly in k");
-        c.result = aeroelastic::solve_flutter(mm.structure, tables.at(mach), fo);
-        sr.flutter.push_back(std::move(c));
+        q.label = fmt::format("subcase {} FLUTTER {} {} Mach {:g}", req.id, fq.flutter_id.value, c.method, mach);
+        co.solves.push_back(std::move(q));
+        cases.push_back(std::move(c));
       };
       if (fq.method.starts_with("PKNL")) {
         // Matched points, grouped by Mach in the order written.
@@ -467,7 +435,16 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
         for (double rho : fq.density_ratios)
           for (double mach : fq.machs) solve(mach, {rho}, fq.values);
       }
-      sr.seconds_flutter = since(t0);
+      const aeroelastic::FlutterChainResult chain = aeroelastic::run_flutter_chain(
+          mm, aero->mesh, co, nullptr, [&](const std::string& line) { progress(fmt::format("subcase {}: {}", req.id, line)); });
+      for (const auto& t : co.tables) sr.gaf.push_back(chain.gaf.at(t.mach));
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        cases[i].result = chain.solves[i];
+        sr.flutter.push_back(std::move(cases[i]));
+      }
+      for (double x : chain.solve_seconds) sr.seconds_flutter += x;
+      sr.seconds_aero = watch.seconds() - sr.seconds_flutter;  // translation, splines, modal model and Q(k)
+
       progress(fmt::format("subcase {}: {} flutter solutions ({}) in {:.3f} s", req.id, sr.flutter.size(), fq.method,
                            sr.seconds_flutter));
     }
@@ -503,17 +480,6 @@ void print_modes(std::ostream& os, const DeckSubcaseResult& s) {
                       m.generalized_mass, m.generalized_stiffness, m.rigid_body ? "   (rigid body)" : "");
 }
 
-const char* kind_name(aeroelastic::FlutterCrossing::Kind k) {
-  switch (k) {
-    case aeroelastic::FlutterCrossing::Kind::kFlutter:
-      return "flutter";
-    case aeroelastic::FlutterCrossing::Kind::kRestabilises:
-      return "restabilises";
-    case aeroelastic::FlutterCrossing::Kind::kDivergence:
-      return "divergence";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -522,7 +488,7 @@ void print_summary(std::ostream& os, const DeckResult& r, const std::vector<std:
   os << fmt::format(
       "brace nastran: {} ({}), aerodynamics {}, PK interpolation in k {}; {} grids, {} elements, {} "
       "boxes\n",
-      r.deck_path, to_string(r.solution), to_string(r.aerodynamics), aeroelastic::to_string(r.pk_interpolation),
+      r.deck_path, to_string(r.solution), aero::to_string(r.aerodynamics), aeroelastic::to_string(r.pk_interpolation),
       r.n_grid, r.n_element, r.n_box);
   for (const DeckSubcaseResult& s : r.subcases) {
     print_modes(os, s);
@@ -556,7 +522,7 @@ void print_summary(std::ostream& os, const DeckResult& r, const std::vector<std:
                         c.method, c.mach, fr.crossings.size(), status);
       for (const auto& x : fr.crossings)
         os << fmt::format("    {:12s} point {:3d}  V = {:.6g}  f = {:.6g} Hz  k = {:.6g}  density ratio = {:.5g}\n",
-                          kind_name(x.kind), fr.branches[x.branch].mode + 1, x.velocity / c.vref, x.frequency_hz,
+                          aeroelastic::to_string(x.kind), fr.branches[x.branch].mode + 1, x.velocity / c.vref, x.frequency_hz,
                           x.reduced_frequency, x.density / c.reference_density);
       for (const auto& n : c.notes) os << "    note: " << n << "\n";
       for (const auto& n : fr.notes) os << "    note: " << n << "\n";
@@ -631,7 +597,7 @@ nlohmann::json deck_result_to_json(const DeckResult& r, const std::vector<std::s
   j["deck"] = r.deck_path;
   j["solution"] = to_string(r.solution);
   j["sol"] = r.sol;
-  j["aerodynamics"] = to_string(r.aerodynamics);
+  j["aerodynamics"] = aero::to_string(r.aerodynamics);
   j["k_interpolation"] = aeroelastic::to_string(r.pk_interpolation);
   j["units"] = "the deck's own (velocities / PARAM VREF, densities as ratios to AERO RHOREF, frequencies in Hz)";
   j["params"] = {
@@ -693,7 +659,7 @@ nlohmann::json deck_result_to_json(const DeckResult& r, const std::vector<std::s
       }
       f["crossings"] = nlohmann::json::array();
       for (const auto& x : c.result.crossings)
-        f["crossings"].push_back({{"kind", kind_name(x.kind)},
+        f["crossings"].push_back({{"kind", aeroelastic::to_string(x.kind)},
                                   {"mode", c.result.branches[x.branch].mode + 1},
                                   {"velocity", x.velocity / c.vref},
                                   {"frequency_hz", x.frequency_hz},

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "brace/structure/material.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::io::nastran {
 
@@ -17,12 +18,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(8);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_g(v, 8); }
 
 // Collects located errors and notes.
 class Log {

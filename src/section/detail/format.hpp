@@ -1,14 +1,11 @@
 #pragma once
 // Number formatting for error messages of the section module.
-#include <cstdio>
 #include <string>
+
+#include "brace/core/text.hpp"
 
 namespace brace::section::detail {
 
-inline std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+inline std::string num(double v) { return format_g(v, 6); }
 
 }  // namespace brace::section::detail

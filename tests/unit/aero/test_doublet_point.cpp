@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 #include <array>
-#include <boost/math/quadrature/exp_sinh.hpp>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -54,25 +53,6 @@ geometry::LiftingSurface wing(double y0, double y1, int nc, int ns, double x_tip
 
 double max_abs(const Eigen::MatrixXcd& a) { return a.cwiseAbs().maxCoeff(); }
 }  // namespace
-
-TEST(DoubletPoint, ExponentialIntegralAgainstQuadrature) {
-  // E3(-i phi) = i e^{i phi} int_0^inf e^{-phi s} (1 + i s)^{-3} ds (contour t = 1 + i s), Boost exp_sinh
-  boost::math::quadrature::exp_sinh<double> q;
-  for (double phi : {0.05, 0.5, 1.9, 2.1, 5.0, 30.0}) {
-    auto f = [&](double s, bool re) {
-      const cd v = std::exp(-phi * s) / std::pow(cd(1.0, s), 3);
-      return re ? v.real() : v.imag();
-    };
-    const cd I(q.integrate([&](double s) { return f(s, true); }), q.integrate([&](double s) { return f(s, false); }));
-    const cd ref = cd(0.0, 1.0) * std::exp(cd(0.0, phi)) * I;
-    const cd ours = aero::detail::exponential_integral(3, cd(0.0, -phi));
-    EXPECT_LT(std::abs(ours - ref), 1e-12 * std::max(1.0, std::abs(ref))) << "phi = " << phi;
-  }
-  // real arguments: E1(1) = 0.219383934395520, E3(3) = 0.00862651..., E3(0) = 1/2
-  EXPECT_NEAR(aero::detail::exponential_integral(1, 1.0).real(), 0.219383934395520, 1e-14);
-  EXPECT_NEAR(aero::detail::exponential_integral(3, 0.0).real(), 0.5, 1e-15);
-  EXPECT_THROW(static_cast<void>(aero::detail::exponential_integral(1, 0.0)), ArgumentError);
-}
 
 TEST(DoubletPoint, RegularRemainderTendsToItsClosedFormLimit) {
   // G = K - S at lateral distance r behind the doublet point -> G0 (the closed form) like r^2 ln r

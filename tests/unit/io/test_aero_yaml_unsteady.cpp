@@ -59,7 +59,7 @@ TEST(AeroYamlUnsteady, ReadsMethodFrequenciesAndMotions) {
                                             "test.yaml");
   ASSERT_TRUE(in.unsteady);
   const auto& u = *in.unsteady;
-  EXPECT_EQ(u.method, io::UnsteadyInput::Method::kDlmQuartic);
+  EXPECT_EQ(u.method, aero::UnsteadyMethod::kDlmQuartic);
   EXPECT_EQ(u.mach, 0.5);
   EXPECT_DOUBLE_EQ(*u.reference_chord, 2.0);
   EXPECT_EQ(u.reduced_frequencies, (std::vector<double>{0, 0.1, 1.5}));

@@ -91,37 +91,14 @@ TEST(ReferenceAnalysis, CompressiveForceNeverRaisesTheFlutterSpeedAlongAJunction
 }
 
 TEST(ReferenceAnalysis, AicCacheReturnsTheSameMatricesAndIsSharedBetweenRuns) {
-  const SbwModel m = build_sbw_model(SbwConfiguration::seed_reference(), coarse().generator);
-  brace::aero::DlmOptions d;
-  d.mach = 0.8;
-  d.reference_semichord = 2.0;
-  const std::vector<double> ks{0.0, 0.1, 0.5};
-  AicCache cache;
-  const auto a = cache.get(m.mesh, ks, d);
-  const auto b = cache.get(m.mesh, ks, d);
-  EXPECT_EQ(cache.misses(), 1);
-  EXPECT_EQ(cache.hits(), 1);
-  EXPECT_EQ(a.get(), b.get());
-  const auto fresh = brace::aero::doublet_lattice_aic_set(m.mesh, ks, d);
-  ASSERT_EQ(fresh.size(), a->size());
-  for (std::size_t i = 0; i < fresh.size(); ++i) EXPECT_EQ((fresh[i] - (*a)[i]).cwiseAbs().maxCoeff(), 0.0);
-  d.mach = 0.805;  // another key
-  (void)cache.get(m.mesh, ks, d);
-  EXPECT_EQ(cache.misses(), 2);
-  {  // any change of the geometry is another key
-    brace::geometry::Mesh moved = m.mesh;
-    moved.panels[3].corners[0].x() += 1e-12;
-    (void)cache.get(moved, ks, d);
-    EXPECT_EQ(cache.misses(), 3);
-  }
-
+  // (the cache itself: tests/unit/aero/test_unsteady_method.cpp)
   // Two runs of the same point with one shared cache: the second computes no AIC set and gives
   // the same flutter speeds bit for bit.
   ReferenceOptions o = coarse();
   o.cantilever = false;
   o.velocities.clear();
   for (double v = 200.0; v <= 420.0; v += 10.0) o.velocities.push_back(v);
-  o.aic_cache = std::make_shared<AicCache>();
+  o.aic_cache = std::make_shared<brace::aero::AicCache>();
   o.mach_quantum = 0.005;
   const ReferenceResult r1 = run_reference_analysis(SbwConfiguration::seed_reference(), o);
   const ReferenceResult r2 = run_reference_analysis(SbwConfiguration::seed_reference(), o);

@@ -47,6 +47,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace brace::io::nastran;
+using DeckAerodynamics = brace::aero::UnsteadyMethod;
 
 fs::path reference_dir() { return brace::test_support::nastran_reference_dir(); }
 

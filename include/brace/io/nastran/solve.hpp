@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/flutter.hpp"
 #include "brace/io/nastran/punch.hpp"
 #include "brace/io/nastran/translate.hpp"
@@ -39,16 +40,11 @@
 
 namespace brace::io::nastran {
 
-/// The unsteady aerodynamic method for the generalized forces.
-enum class DeckAerodynamics {
-  kDlm,         ///< classic doublet lattice, quadratic (NASTRAN's method; default)
-  kDlmQuartic,  ///< doublet lattice with the quartic numerator (Rodden et al. 1998)
-  kSeedDlm,     ///< the seed's DLM (seed Sec. 4.4, Table 4.1 Gauss points)
-};
-[[nodiscard]] const char* to_string(DeckAerodynamics a) noexcept;
 
 struct DeckRunOptions {
-  DeckAerodynamics aerodynamics = DeckAerodynamics::kDlm;
+  /// The unsteady method of the generalized forces (aero/unsteady_method.hpp); NASTRAN's is the
+  /// classic doublet lattice, the default.
+  aero::UnsteadyMethod aerodynamics = aero::UnsteadyMethod::kDlm;
   /// Solve the PK requests (PK, PKNB, PKS, PKNL) by brace's p-method on a rational
   /// approximation of Q(p) instead (aeroelastic/flutter.hpp, kPRational): every root at every
   /// speed without matching iterations, a cross-check of PK.
@@ -111,7 +107,7 @@ struct DeckResult {
   std::string deck_path;
   Solution solution = Solution::kUnknown;
   std::string sol;  ///< as written
-  DeckAerodynamics aerodynamics = DeckAerodynamics::kDlm;
+  aero::UnsteadyMethod aerodynamics = aero::UnsteadyMethod::kDlm;
   /// Solve the PK requests (PK, PKNB, PKS, PKNL) by brace's p-method on a rational
   /// approximation of Q(p) instead (aeroelastic/flutter.hpp, kPRational): every root at every
   /// speed without matching iterations, a cross-check of PK.
