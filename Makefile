@@ -18,7 +18,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# The main job needs only the brace executable and the libraries it links (tests, benchmarks and
+# the Python module are built by `make test` / `make bench`).
+run: configure
+	@cmake --build $(BUILD) --target brace -j $(JOBS)
 	@$(BUILD)/apps/brace/brace run
 
 test: build

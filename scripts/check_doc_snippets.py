@@ -24,7 +24,7 @@ exit code and the tail of its output. Exit 0 when every run snippet passed, 1 ot
 bad arguments or a malformed directive.
 
 --yaml-keys: checks that every key the YAML readers accept (the string literals of the
-check_keys({...}) calls and the key tables in src/io/*_yaml.cpp and src/io/detail/) is named in
+check_keys({...}) calls and the key tables in src/io/yaml/*_yaml.cpp and src/io/detail/) is named in
 the docs: a word of an inline code span or a fenced block of some docs/**/*.md page (the model
 format: docs/model-format.md and docs/guide/yaml-keys.md; other formats document their own keys).
 Exit 1 naming the undocumented keys.
@@ -187,7 +187,7 @@ def run_page(path, blocks, brace, source_dir, rel, timeout):
 def documented_yaml_keys(source_dir):
     """Keys accepted by the readers that no key table of the docs names (as `key`)."""
     keys = {}
-    sources = glob.glob(os.path.join(source_dir, "src", "io", "*_yaml.cpp")) + glob.glob(
+    sources = glob.glob(os.path.join(source_dir, "src", "io", "yaml", "*_yaml.cpp")) + glob.glob(
         os.path.join(source_dir, "src", "io", "detail", "*.hpp"))
     for path in sorted(sources):
         with open(path, encoding="utf-8") as f:

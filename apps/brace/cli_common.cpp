@@ -1,11 +1,16 @@
 #include "cli_common.hpp"
 
-#include "brace/core/text.hpp"
+#include <fmt/core.h>
+#include <sys/wait.h>
 
 #include <cctype>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
-#include "brace/io/results.hpp"
+#include "brace/core/text.hpp"
+#include "brace/core/timing.hpp"
+#include "brace/io/results/results.hpp"
 #include "builtin_example.hpp"
 
 namespace brace::cli {
@@ -70,6 +75,72 @@ void write_results_folder(const std::string& out, const std::string& json_name, 
   std::cout << "\nresults written to " << out << "/:";
   for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
+}
+
+namespace fs = std::filesystem;
+
+// The plotting script: next to the executable's install prefix, in the source tree, or in the
+// working directory's scripts folder.
+std::filesystem::path find_plot_script(const std::string& name) {
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "brace" / name);
+    candidates.push_back(exe.parent_path() / name);
+  }
+#ifdef BRACE_SOURCE_DIR
+  candidates.push_back(fs::path(BRACE_SOURCE_DIR) / "scripts" / name);
+#endif
+  candidates.push_back(fs::path("scripts") / name);
+  for (const auto& c : candidates)
+    if (fs::exists(c, ec)) return c;
+  return {};
+}
+
+
+// Runs the plot script; returns the PNG files it reports (one per line on stdout).
+std::vector<std::string> make_plots(const std::filesystem::path& json, const std::filesystem::path& out,
+                                    const std::string& who, const std::string& script_name) {
+  const fs::path python = "/usr/bin/python3";
+  std::error_code ec;
+  if (!fs::exists(python, ec)) {
+    std::cerr << who + ": no plots: /usr/bin/python3 not found (the tables are written; --no-plots silences this)\n";
+    return {};
+  }
+  const fs::path script = find_plot_script(script_name);
+  if (script.empty()) {
+    std::cerr << who + ": no plots: scripts/" + script_name +
+                     " not found next to the executable, in the install prefix (share/brace) or in the source tree\n";
+    return {};
+  }
+  const std::string cmd = shell_quote(python.string()) + " " + shell_quote(script.string()) + " " +
+                          shell_quote(json.string()) + " " + shell_quote(out.string());
+  const Stopwatch watch;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) {
+    std::cerr << who + ": no plots: could not start " << cmd << "\n";
+    return {};
+  }
+  std::vector<std::string> files;
+  std::string line;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe) != nullptr) {
+    line += buf;
+    if (!line.empty() && line.back() == '\n') {
+      line.pop_back();
+      if (!line.empty()) files.push_back(line);
+      line.clear();
+    }
+  }
+  const int rc = pclose(pipe);
+  if (rc != 0) {
+    std::cerr << who + ": no plots: " << script.string() << " failed (exit " << (WIFEXITED(rc) ? WEXITSTATUS(rc) : rc)
+              << "; see its message above; matplotlib missing? apt-get install python3-matplotlib)\n";
+    return {};
+  }
+  std::cerr << fmt::format("{}: {} plots in {:.2f} s\n", who, files.size(), watch.seconds());
+  return files;
 }
 
 }  // namespace brace::cli

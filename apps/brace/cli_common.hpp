@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "brace/core/status.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 
 namespace brace::cli {
 

@@ -3,11 +3,11 @@
 #include <iostream>
 #include <memory>
 
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/aeroelastic_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
 #include "brace/io/nastran/export.hpp"
 #include "brace/io/nastran/writer.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {

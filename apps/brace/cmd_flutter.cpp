@@ -1,5 +1,5 @@
 // `brace flutter MODEL.yaml`: flutter (SOL 145-like) of the model's `aeroelastic` section, by
-// io::run_flutter_chain (include/brace/io/flutter_chain.hpp): structure -> modes (optionally
+// io::run_flutter_chain (include/brace/io/yaml/flutter_chain.hpp): structure -> modes (optionally
 // preloaded, K - P Kg) -> spline transfer -> one AIC set per Mach -> GAF tables -> static
 // divergence -> solve_flutter per condition, method and density. This file prints the results
 // and writes flutter.json (all branches, crossings, notes, provenance), V-g and V-f tables,
@@ -19,12 +19,12 @@
 #include "brace/aeroelastic/flutter.hpp"
 #include "brace/core/text.hpp"
 #include "brace/core/timing.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/aeroelastic_yaml.hpp"
-#include "brace/io/flutter_chain.hpp"
-#include "brace/io/flutter_results.hpp"
-#include "brace/io/results.hpp"
-#include "brace/io/vtk.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
+#include "brace/io/yaml/flutter_chain.hpp"
+#include "brace/io/results/flutter_results.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/vtk.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {
@@ -35,70 +35,6 @@ using Clock = SteadyClock;
 
 
 }  // namespace
-
-// The plotting script: next to the executable's install prefix, in the source tree, or in the
-// working directory's scripts folder.
-std::filesystem::path find_plot_script(const std::string& name) {
-  std::vector<fs::path> candidates;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path().parent_path() / "share" / "brace" / name);
-    candidates.push_back(exe.parent_path() / name);
-  }
-#ifdef BRACE_SOURCE_DIR
-  candidates.push_back(fs::path(BRACE_SOURCE_DIR) / "scripts" / name);
-#endif
-  candidates.push_back(fs::path("scripts") / name);
-  for (const auto& c : candidates)
-    if (fs::exists(c, ec)) return c;
-  return {};
-}
-
-
-// Runs the plot script; returns the PNG files it reports (one per line on stdout).
-std::vector<std::string> make_plots(const std::filesystem::path& json, const std::filesystem::path& out,
-                                    const std::string& who, const std::string& script_name) {
-  const fs::path python = "/usr/bin/python3";
-  std::error_code ec;
-  if (!fs::exists(python, ec)) {
-    std::cerr << who + ": no plots: /usr/bin/python3 not found (the tables are written; --no-plots silences this)\n";
-    return {};
-  }
-  const fs::path script = find_plot_script(script_name);
-  if (script.empty()) {
-    std::cerr << who + ": no plots: scripts/" + script_name +
-                     " not found next to the executable, in the install prefix (share/brace) or in the source tree\n";
-    return {};
-  }
-  const std::string cmd = shell_quote(python.string()) + " " + shell_quote(script.string()) + " " +
-                          shell_quote(json.string()) + " " + shell_quote(out.string());
-  const auto t0 = Clock::now();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) {
-    std::cerr << who + ": no plots: could not start " << cmd << "\n";
-    return {};
-  }
-  std::vector<std::string> files;
-  std::string line;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe) != nullptr) {
-    line += buf;
-    if (!line.empty() && line.back() == '\n') {
-      line.pop_back();
-      if (!line.empty()) files.push_back(line);
-      line.clear();
-    }
-  }
-  const int rc = pclose(pipe);
-  if (rc != 0) {
-    std::cerr << who + ": no plots: " << script.string() << " failed (exit " << (WIFEXITED(rc) ? WEXITSTATUS(rc) : rc)
-              << "; see its message above; matplotlib missing? apt-get install python3-matplotlib)\n";
-    return {};
-  }
-  std::cerr << fmt::format("{}: {} plots in {:.2f} s\n", who, files.size(), seconds_since(t0));
-  return files;
-}
 
 namespace {
 
@@ -121,9 +57,9 @@ int run_flutter(const std::string& model_path, const std::string& out, bool plot
       ae.gaf.reduced_frequencies.back(), fmt::join(ae.gaf.mach_numbers, ", "));
 
   // modes -> splines -> modal model -> GAF per Mach -> divergence -> flutter solves (progress on stderr)
+  const io::FlutterChainInput input{model_path, &ae, &aero_in, &mesh, st ? &*st : nullptr};
   const io::FlutterChainResult run =
-      io::run_flutter_chain({model_path, &ae, &aero_in, &mesh, st ? &*st : nullptr},
-                            [](const std::string& line) { std::cerr << "brace flutter: " << line << "\n"; });
+      io::run_flutter_chain(input, [](const std::string& line) { std::cerr << "brace flutter: " << line << "\n"; });
   const aeroelastic::ModalModel& mm = run.modal_model;
   const std::vector<int>& mode_numbers = run.mode_numbers;
 
@@ -200,37 +136,13 @@ int run_flutter(const std::string& model_path, const std::string& out, bool plot
         const std::string stem = fmt::format("mode_{}_{}", fc.tag, ix + 1);
         const std::string title =
             fmt::format("brace flutter mode: {} at V = {:.6g} m/s, f = {:.6g} Hz", fc.tag, x.velocity, x.frequency_hz);
-        std::complex<double> scale = 1.0;
-        if (from_structure) {
-          const Eigen::VectorXcd u0 = mm.structural_shapes.cast<std::complex<double>>() * q;
-          const Eigen::VectorXcd u = io::normalise_shape(u0, true);
-          Eigen::Index i0 = 0;
-          u0.cwiseAbs().maxCoeff(&i0);
-          scale = u0.cwiseAbs().maxCoeff() > 0.0 ? u[i0] / u0[i0] : 1.0;
-          io::write_structure_shape_vtk(fs::path(out) / (stem + "_structure.vtk"), st->model, u, title);
-          written.push_back(stem + "_structure.vtk");
-          jx[ix]["structure_vtk"] = stem + "_structure.vtk";
-        } else {
-          const Eigen::VectorXcd dz0 =
-              ae.modes.points.dz.cast<std::complex<double>>() * (ae.modes.selected.empty() ? q : [&] {
-                Eigen::VectorXcd full = Eigen::VectorXcd::Zero(ae.modes.points.dz.cols());
-                for (std::size_t k = 0; k < ae.modes.selected.size(); ++k)
-                  full[ae.modes.selected[k]] = q[static_cast<Eigen::Index>(k)];
-                return full;
-              }());
-          const Eigen::VectorXcd dz = io::normalise_shape(dz0, false);
-          Eigen::Index i0 = 0;
-          dz0.cwiseAbs().maxCoeff(&i0);
-          scale = dz0.cwiseAbs().maxCoeff() > 0.0 ? dz[i0] / dz0[i0] : 1.0;
-          io::write_points_shape_vtk(fs::path(out) / (stem + "_points.vtk"), ae.modes.points.points, dz, title);
-          written.push_back(stem + "_points.vtk");
-          jx[ix]["points_vtk"] = stem + "_points.vtk";
-        }
-        const Eigen::VectorXcd h = scale * (mm.shapes.h.cast<std::complex<double>>() * q);
-        io::write_mesh_vtk(fs::path(out) / (stem + "_aero.vtk"), mesh, {{"h_re", h.real()}, {"h_im", h.imag()}},
-                           mesh.symmetry != geometry::Symmetry::kNone);
-        written.push_back(stem + "_aero.vtk");
-        jx[ix]["aero_vtk"] = stem + "_aero.vtk";
+        const io::FlutterModeShapeFiles files = io::write_flutter_mode_vtk(out, stem, title, input, run, q);
+        for (const auto& [key, file] : {std::pair{"structure_vtk", files.structure_vtk},
+                                        std::pair{"points_vtk", files.points_vtk}, std::pair{"aero_vtk", files.aero_vtk}})
+          if (!file.empty()) {
+            written.push_back(file);
+            jx[ix][key] = file;
+          }
         jx[ix]["modal_participation_re"] = std::vector<double>(q.size());
         jx[ix]["modal_participation_im"] = std::vector<double>(q.size());
         for (Eigen::Index k = 0; k < q.size(); ++k)

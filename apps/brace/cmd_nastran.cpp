@@ -12,7 +12,7 @@
 #include "brace/aero/unsteady_method.hpp"
 #include "brace/io/nastran/reader.hpp"
 #include "brace/io/nastran/solve.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {

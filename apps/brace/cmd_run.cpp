@@ -5,18 +5,19 @@
 // prints a report and writes a results folder.
 #include <fmt/core.h>
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 
 #include <yaml-cpp/yaml.h>
 
-#include "brace/io/results.hpp"
-#if __has_include("brace/io/sbw_yaml.hpp")
-#include "brace/io/sbw_yaml.hpp"
+#include "brace/core/timing.hpp"
+#include "brace/io/yaml/model_run.hpp"
+#include "brace/io/results/results.hpp"
+#if __has_include("brace/io/yaml/sbw_yaml.hpp")
+#include "brace/io/yaml/sbw_yaml.hpp"
 #define BRACE_RUN_HAS_SBW_YAML 1
 #endif
-#include "brace/io/structure_results.hpp"
+#include "brace/io/results/structure_results.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {
@@ -26,20 +27,18 @@ class Steps {
  public:
   explicit Steps(int n) : n_(n) {}
   void start(const std::string& what) {
-    t0_ = std::chrono::steady_clock::now();
+    t0_ = SteadyClock::now();
     std::cerr << fmt::format("[{}/{}] {} ...", ++i_, n_, what) << std::flush;
   }
-  void done() {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    std::cerr << fmt::format(" {:.3f} s\n", s);
-  }
+  void done() { done(seconds_since(t0_)); }
+  void done(double s) { std::cerr << fmt::format(" {:.3f} s\n", s); }
 
  private:
   int n_, i_ = 0;
-  std::chrono::steady_clock::time_point t0_;
+  SteadyClock::time_point t0_;
 };
 
-// A strut-braced-wing configuration file (io/sbw_yaml.hpp) rather than a structural model: its
+// A strut-braced-wing configuration file (io/yaml/sbw_yaml.hpp) rather than a structural model: its
 // top level has the configuration's keys and none of a model's (nodes, members, ...).
 bool is_sbw_file(const std::string& path) {
   try {
@@ -81,12 +80,14 @@ void register_run(CLI::App& app, int& exit_code) {
     const io::StructureInput in = load_model(*model);
     const io::AeroInput aero_in = load_aero(*model);
     std::cout << fmt::format("brace run: {}\n  model: {}\n", in.name.empty() ? "(unnamed)" : in.name, in.source);
-    const int n_steps = 1 + (in.static_analysis ? 1 : 0) + (in.buckling ? 1 : 0) + (in.modes ? 1 : 0) +
-                        (in.modes && !in.modes->options.preload_case.empty() ? 1 : 0) + (aero_in.present ? 1 : 0);
-    Steps steps(n_steps);
-    steps.start("assembling");
-    const structure::AssembledModel am(in.model);
-    steps.done();
+    Steps steps(io::model_run_stages(in) + (aero_in.present ? 1 : 0));
+    const io::ModelRunResult run = io::run_model(in, [&](const std::string& stage, std::optional<double> seconds) {
+      if (seconds)
+        steps.done(*seconds);
+      else
+        steps.start(stage);
+    });
+    const structure::AssembledModel& am = *run.model;
     std::cout << fmt::format("  {} nodes, {} beam elements in {} members, {} free DOFs\n", in.model.nodes.size(),
                              in.model.beams.size(), in.members.size(), am.n_free());
     nlohmann::json results{{"model", in.name}, {"source", in.source}};
@@ -99,15 +100,8 @@ void register_run(CLI::App& app, int& exit_code) {
       written.push_back(name);
     };
     if (in.static_analysis) {
-      steps.start("static analysis");
       nlohmann::json js = nlohmann::json::array();
-      std::vector<structure::StaticResult> rs;
-      for (const auto& name : in.static_analysis->load_cases)
-        rs.push_back(structure::solve_static(am, am.model().load_case(name)));
-      steps.done();
-      for (std::size_t k = 0; k < rs.size(); ++k) {
-        const auto& name = in.static_analysis->load_cases[k];
-        const auto& r = rs[k];
+      for (const auto& [name, r] : run.statics) {
         note(r.status);
         std::cout << fmt::format("\nstatic, load case '{}': {}\n", name, to_string(r.status));
         if (r.status != Status::kSuccess) {
@@ -136,14 +130,8 @@ void register_run(CLI::App& app, int& exit_code) {
       }
       results["static"] = js;
     }
-    if (in.buckling) {
-      steps.start("buckling (" +
-                  std::string(in.buckling->options.form == structure::GeometricStiffnessForm::kRefined
-                                  ? "refined, iterated"
-                                  : "standard") +
-                  " geometric stiffness)");
-      const auto r = structure::solve_buckling(am, am.model().load_case(in.buckling->load_case), in.buckling->options);
-      steps.done();
+    if (run.buckling) {
+      const auto& r = *run.buckling;
       note(r.status);
       std::cout << fmt::format("\nbuckling under '{}': {}\n", in.buckling->load_case, to_string(r.status));
       if (!r.message.empty()) std::cout << "  " << r.message << "\n";
@@ -152,21 +140,15 @@ void register_run(CLI::App& app, int& exit_code) {
                                  r.history[i].size());
       results["buckling"] = io::buckling_to_json(in.buckling->load_case, r, in.buckling->options);
     }
-    if (in.modes) {
-      structure::ModesOptions plain = in.modes->options;
-      plain.preload_case.clear();
-      steps.start("modes without preload");
-      const auto r0 = structure::solve_modes(am, plain);
-      steps.done();
+    if (run.modes) {
+      const auto& r0 = *run.modes;
       note(r0.status);
-      results["modes"] = io::modes_to_json(am, r0, plain, false);
+      results["modes"] = io::modes_to_json(am, r0, run.modes_options, false);
       write_csv(io::modes_csv(r0), "modes.csv");
       std::cout << fmt::format("\nmodes ({}): {}\n", r0.method, to_string(r0.status));
       if (!r0.message.empty()) std::cout << "  " << r0.message << "\n";
-      if (!in.modes->options.preload_case.empty()) {
-        steps.start("modes with the preload of '" + in.modes->options.preload_case + "'");
-        const auto r1 = structure::solve_modes(am, in.modes->options);
-        steps.done();
+      if (run.modes_preloaded) {
+        const auto& r1 = *run.modes_preloaded;
         note(r1.status);
         results["modes_preloaded"] = io::modes_to_json(am, r1, in.modes->options, false);
         write_csv(io::modes_csv(r1), "modes_preloaded.csv");

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <memory>
 
-#include "brace/io/flutter_results.hpp"
-#include "brace/io/results.hpp"
-#include "brace/io/vtk.hpp"
+#include "brace/io/results/flutter_results.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/vtk.hpp"
 #include "brace/sbw/reference_analysis.hpp"
 #include "brace/structure/assembly.hpp"
 #include "cli_common.hpp"

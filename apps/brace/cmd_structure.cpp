@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "brace/core/error.hpp"
-#include "brace/io/results.hpp"
-#include "brace/io/structure_results.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/structure_results.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <memory>
 
-#include "brace/io/results.hpp"
-#include "brace/io/study_results.hpp"
-#include "brace/io/study_yaml.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/study_results.hpp"
+#include "brace/io/yaml/study_yaml.hpp"
 #include "brace/study/mpi_runner.hpp"
 #include "brace/study/results.hpp"
 #include "brace/study/sensitivity.hpp"
@@ -32,7 +32,7 @@ std::string clock(double s) {
 struct Args {
   std::string file, out;
   int threads = 0;
-  bool restart = false, quiet = false, no_plots = false;
+  bool restart = false, overwrite = false, quiet = false, no_plots = false;
   bool no_reuse = false;  ///< a fresh AIC cache per point (RunnerOptions::share_aic_cache false)
 };
 
@@ -62,6 +62,11 @@ int run(const Args& a, int& exit_code) {
   if (root) {
     fs::create_directories(dir);
     std::error_code ec;
+    // Never discard computed points unasked: a journal of an earlier run needs --restart or --overwrite.
+    if (!a.restart && !a.overwrite && fs::exists(journal, ec) && fs::file_size(journal, ec) > 0 && !ec)
+      throw Error("brace study: " + journal.string() +
+                  " holds the journal of an earlier run (its finished points): --restart resumes it, --overwrite "
+                  "discards it; nothing was changed");
     if (a.restart && fs::exists(journal, ec)) {
       const study::JournalContents c = study::read_journal(journal);
       if (c.signature != signature)
@@ -175,6 +180,9 @@ void register_study(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--restart", args->restart,
                 "resume from the folder's journal.jsonl: finished points are not recomputed");
+  sub->add_flag("--overwrite", args->overwrite,
+                "start afresh in a folder whose journal.jsonl holds an earlier run (its finished points are lost)")
+      ->excludes("--restart");
   sub->add_flag("--quiet", args->quiet, "no progress output");
   sub->add_flag("--no-plots", args->no_plots, "do not run scripts/plot_study.py");
   sub->add_flag("--no-reuse", args->no_reuse,

@@ -11,10 +11,10 @@
 #include "brace/aero/unsteady_method.hpp"
 #include "brace/aero/strip_theory.hpp"
 #include "brace/aero/unsteady_loads.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/results.hpp"
-#include "brace/io/unsteady_results.hpp"
-#include "brace/io/vtk.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/unsteady_results.hpp"
+#include "brace/io/results/vtk.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {

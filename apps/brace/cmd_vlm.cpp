@@ -7,9 +7,9 @@
 #include <iostream>
 #include <map>
 
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/results.hpp"
-#include "brace/io/vtk.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/results/vtk.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {

@@ -1,6 +1,6 @@
 // Lifting surfaces and meshes (geometry/lifting_surface.hpp), the vortex lattice
 // (aero/vortex_lattice.hpp), the doublet-lattice AIC (aero/doublet_lattice.hpp) and the
-// aerodynamic part of model files (io/aero_yaml.hpp).
+// aerodynamic part of model files (io/yaml/aero_yaml.hpp).
 #include <map>
 
 #include "brace/aero/doublet_lattice.hpp"

@@ -1,5 +1,5 @@
 // Model files (brace YAML): brace.load() and the flutter chain of `brace flutter MODEL.yaml`
-// (io::run_flutter_chain, include/brace/io/flutter_chain.hpp: modes -> splines -> modal model
+// (io::run_flutter_chain, include/brace/io/yaml/flutter_chain.hpp: modes -> splines -> modal model
 // -> AIC per Mach -> GAF -> divergence -> one flutter solve per condition, method and density).
 // The CLI prints and writes files; this returns the same results as dataclasses.
 #include <yaml-cpp/yaml.h>
@@ -7,8 +7,8 @@
 #include <map>
 #include <numeric>
 
-#include "brace/io/aeroelastic_yaml.hpp"
-#include "brace/io/flutter_chain.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
+#include "brace/io/yaml/flutter_chain.hpp"
 #include "common.hpp"
 
 namespace brace::python {

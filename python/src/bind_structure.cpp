@@ -1,5 +1,5 @@
 // brace.StructureModel and the structural analyses: static, modes, buckling
-// (include/brace/structure/*.hpp, include/brace/io/structure_yaml.hpp).
+// (include/brace/structure/*.hpp, include/brace/io/yaml/structure_yaml.hpp).
 #include "common.hpp"
 
 namespace brace::python {

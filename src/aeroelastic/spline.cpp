@@ -410,7 +410,9 @@ SplineTransfer build_spline_transfer(const geometry::Mesh& mesh, const structure
 
   // Beam splines: data per station = [w at the axis, bending slope, twist].
   for (const BeamSpline& sp : beam_splines) {
-    if (sp.nodes.empty()) throw ArgumentError("beam spline '" + sp.name + "': no node");
+    if (sp.nodes.size() < 2)
+      throw ArgumentError("beam spline '" + sp.name + "': " + std::to_string(sp.nodes.size()) +
+                          " nodes, at least 2 are needed (stations along its axis)");
     if (!std::isfinite(sp.dz) || sp.dz < 0.0)
       throw ArgumentError("beam spline '" + sp.name + "': dz = " + format(sp.dz) + " must be finite and >= 0");
     if (!std::isfinite(sp.dtor) || !(sp.dtor > 0.0))

@@ -1,11 +1,16 @@
-set(_io_sources units.cpp yaml_input.cpp results.cpp detail/sha256.cpp detail/suggest.cpp structure_yaml.cpp
-    structure_results.cpp vtk.cpp aero_yaml.cpp unsteady_results.cpp aeroelastic_yaml.cpp flutter_results.cpp
-    flutter_chain.cpp calculix.cpp)
+# By concern: yaml/ (the model file: readers, the flutter chain and the analysis plan of a model),
+# results/ (JSON, CSV, VTK writers), calculix/, nastran/ (below), detail/ (private helpers).
+set(_io_sources units.cpp detail/sha256.cpp detail/suggest.cpp
+    yaml/yaml_input.cpp yaml/structure_yaml.cpp yaml/aero_yaml.cpp yaml/aeroelastic_yaml.cpp yaml/flutter_chain.cpp
+    yaml/model_run.cpp
+    results/results.cpp results/structure_results.cpp results/vtk.cpp results/unsteady_results.cpp
+    results/flutter_results.cpp
+    calculix/calculix.cpp)
 set(_io_depends core structure geometry aero aeroelastic)
 # The strut-braced wing and the studies in YAML (and their results) join as they land.
 if(TARGET brace_sbw)
   list(APPEND _io_depends sbw)
-  foreach(f sbw_yaml.cpp sbw_results.cpp)
+  foreach(f yaml/sbw_yaml.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
       list(APPEND _io_sources ${f})
     endif()
@@ -13,7 +18,7 @@ if(TARGET brace_sbw)
 endif()
 if(TARGET brace_study)
   list(APPEND _io_depends study)
-  foreach(f study_yaml.cpp study_results.cpp)
+  foreach(f yaml/study_yaml.cpp results/study_results.cpp results/envelope_results.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
       list(APPEND _io_sources ${f})
     endif()

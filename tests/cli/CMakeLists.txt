@@ -24,8 +24,8 @@ brace_cli_test(missing_file 1 "does not exist|File does not exist" ${BRACE_EXE} 
 
 # the main job on the built-in reference case and on the example file
 brace_cli_test(run_builtin 0 "strut-braced wing reference analysis.*strut force.*with P Kg: .*PK flutter [0-9.]+ m/s.*results written to builtin-results/: results\\.json spanload\\.csv wing_internal_forces\\.csv flutter\\.json modes\\.vtk modes_preloaded\\.vtk flutter_summary\\.csv" ${BRACE_EXE} run -o builtin-results)
-# brace run on a strut-braced-wing configuration file (io/sbw_yaml.hpp), and its errors
-if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/sbw_yaml.cpp)
+# brace run on a strut-braced-wing configuration file (io/yaml/sbw_yaml.hpp), and its errors
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/yaml/sbw_yaml.cpp)
   brace_cli_test(run_sbw_yaml 0 "strut-braced wing reference analysis.*with P Kg: .*PK flutter [0-9.]+ m/s.*results written to sbw-yaml-results/"
                  ${BRACE_EXE} run ${EX}/strut_braced_wing.yaml -o sbw-yaml-results)
   brace_cli_test(error_sbw_bad_key 2 "sbw_bad_key\\.yaml:4:.*span_fractoin.*did you mean 'span_fraction'"
@@ -171,6 +171,17 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/brace/cmd_envelope.cpp)
   # The seed's Fig. 5.9 from its example file, as a user runs it (about 3 min on 2 cores):
   # 17 junction positions 0.2 .. 1.0 with and without P Kg, the table and the figure.
   brace_cli_test(study_example_junction_sweep 0 "17 of 17 points finished.*0 failed.*results written to study-junction-sweep/: table\\.csv table\\.json journal\\.jsonl response_surfaces\\.json flutter_vs_strut_junction_span_fraction\\.png"
-                 ${BRACE_EXE} study ${EX}/studies/junction_sweep.yaml -o study-junction-sweep --threads 2 --quiet)
-  set_tests_properties(cli.study_example_junction_sweep PROPERTIES LABELS "cli;example" TIMEOUT 1200)
+                 ${BRACE_EXE} study ${EX}/studies/junction_sweep.yaml -o study-junction-sweep --threads 2 --quiet
+                 --overwrite)
+  set_tests_properties(cli.study_example_junction_sweep PROPERTIES LABELS "cli;example" TIMEOUT 1200
+                       FIXTURES_SETUP study_junction_sweep)
+  # issue 19 item 6: a re-run without --restart into a folder with a journal is refused (it was
+  # truncated silently, losing the finished points), and the journal is untouched
+  brace_cli_test(study_rerun_refused 2 "journal\\.jsonl holds the journal of an earlier run.*--restart resumes it, --overwrite discards it"
+                 ${BRACE_EXE} study ${EX}/studies/junction_sweep.yaml -o study-junction-sweep --quiet)
+  brace_cli_test(study_rerun_kept_the_journal 0 "\"index\": ?16[,}]"
+                 ${CMAKE_COMMAND} -E cat study-junction-sweep/journal.jsonl)
+  set_tests_properties(cli.study_rerun_refused PROPERTIES FIXTURES_REQUIRED study_junction_sweep)
+  set_tests_properties(cli.study_rerun_kept_the_journal PROPERTIES FIXTURES_REQUIRED study_junction_sweep
+                       DEPENDS cli.study_rerun_refused)
 endif()

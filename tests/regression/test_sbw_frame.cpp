@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "brace/aero/vortex_lattice.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 #include "brace/structure/static_analysis.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The study's journal and table text (no file formats of io: the atomic CSV/JSON writing with
-/// provenance is io/study_results.hpp).
+/// provenance is io/results/study_results.hpp).
 ///
 /// Journal: JSON lines. The first line is a header {"journal": "brace study", "version": 1,
 /// "signature": Study::signature() + extra, "parameters": [...], "outputs": [...]}; then one

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "brace/aero/unsteady_method.hpp"
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 #include "io/detail/suggest.hpp"
 
 namespace brace::io::detail {

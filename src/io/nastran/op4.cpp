@@ -14,7 +14,7 @@
 
 #include "brace/io/nastran/lexer.hpp"
 #include "brace/io/nastran/value.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 #include "brace/core/text.hpp"
 
 namespace brace::io::nastran {

@@ -1022,6 +1022,10 @@ TranslatedAero translate_aero(const Deck& deck, const TranslatedStructure& struc
     sp.name = path;
     sp.panels = boxes(s.caero, s.box1, s.box2, s.source, path);
     sp.nodes = grids(s.setg, s.source, path);
+    if (sp.nodes.size() == 1)
+      log.fail(s.source, path + " field 6 (SETG)",
+               "SET1 " + std::to_string(s.setg.value) +
+                   " has 1 grid: a beam spline needs at least 2 grids (stations along its axis)");
     sp.axis_point = fr.point(cid->origin);
     sp.axis_direction = fr.r * cid->axes.col(1);
     sp.dz = s.dz;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "brace/core/error.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 
 namespace brace::io::nastran {
 

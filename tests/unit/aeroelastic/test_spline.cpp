@@ -345,6 +345,11 @@ TEST(SplineTransfer, SeveralSplinesAndCoverageErrors) {
   vertical.panels = all_panels(mesh);
   vertical.axis_direction = {0, 0, 1};
   EXPECT_NE(message({}, {vertical}).find("normal to the spline plane"), std::string::npos);
+  // one station: a beam spline needs two (issue 19 item 3: it was a "success")
+  BeamSpline one = b;
+  one.panels = all_panels(mesh);
+  one.nodes = {b.nodes.front()};
+  EXPECT_NE(message({}, {one}).find("1 nodes, at least 2 are needed"), std::string::npos) << message({}, {one});
   // collinear nodes: a status, not an exception
   const SplineTransfer s = build_spline_transfer(mesh, m, {{"line", all_panels(mesh), {{1}, {3}, {5}}, 0.0}}, {});
   EXPECT_EQ(s.status, Status::kSingular);

@@ -19,7 +19,7 @@ brace_add_test(io_flutter_results SOURCES test_flutter_results.cpp LIBS brace::i
 
 # The strut-braced wing and study files (sources land with the modules).
 foreach(name sbw_yaml study_yaml)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/${name}.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/yaml/${name}.cpp)
     brace_add_test(io_${name} SOURCES test_${name}.cpp LIBS brace::io LABELS unit)
     target_compile_definitions(io_${name} PRIVATE BRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()

@@ -1,4 +1,4 @@
-// The `aerodynamics.unsteady` subsection of a model file (io/aero_yaml.hpp).
+// The `aerodynamics.unsteady` subsection of a model file (io/yaml/aero_yaml.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "brace/core/error.hpp"
-#include "brace/io/aero_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
 
 using namespace brace;
 

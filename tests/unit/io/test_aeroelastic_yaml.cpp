@@ -1,4 +1,4 @@
-// The `aeroelastic` section of a model file (io/aeroelastic_yaml.hpp).
+// The `aeroelastic` section of a model file (io/yaml/aeroelastic_yaml.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "brace/aero/vortex_lattice.hpp"
 #include "brace/core/error.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/aeroelastic_yaml.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 
 using namespace brace;
 using aeroelastic::FlutterMethod;

@@ -1,4 +1,4 @@
-// Flutter results as files (io/flutter_results.hpp): tables, JSON, the shape at a crossing, VTK.
+// Flutter results as files (io/results/flutter_results.hpp): tables, JSON, the shape at a crossing, VTK.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "brace/core/error.hpp"
-#include "brace/io/flutter_results.hpp"
+#include "brace/io/results/flutter_results.hpp"
 
 using namespace brace;
 using aeroelastic::FlutterBranch;

@@ -18,12 +18,12 @@
 #include <gtest/gtest.h>
 
 #include "brace/core/error.hpp"
-#include "brace/io/aero_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
 #include "brace/io/nastran/export.hpp"
 #include "brace/io/nastran/reader.hpp"
 #include "brace/io/nastran/translate.hpp"
 #include "brace/io/nastran/writer.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/assembly.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 #include "brace/structure/material.hpp"

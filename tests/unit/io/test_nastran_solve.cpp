@@ -218,6 +218,9 @@ TEST(NastranSolve, TranslationErrorsNameTheCard) {
   expect_error(replaced(kWing, "FLFACT,2,0.3", "FLFACT,2,1.2"), "subsonic");
   expect_error(replaced(kWing, "SPLINE2,100,101,101,108", "SPLINE2,100,101,101,109"), "not a range of CAERO1 101");
   expect_error(replaced(kWing, "CMASS2,14,0.3,5,5", "CMASS2,14,0.3,5,5,4,5"), "between two DOFs");
+  // issue 19 item 3: SPLINE2 on one grid was "success" (divergence at 149.8)
+  expect_error(replaced(kWing, "SET1,100,1,THRU,5", "SET1,100,3"),
+               "SPLINE2 100 field 6 (SETG): SET1 100 has 1 grid: a beam spline needs at least 2 grids");
 }
 
 TEST(NastranSolve, LmodesBeyondTheEigrCountIsComputedAsMscDoes) {

@@ -1,4 +1,4 @@
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 
 #include <algorithm>
 #include <chrono>

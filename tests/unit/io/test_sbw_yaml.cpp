@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "brace/core/error.hpp"
-#include "brace/io/sbw_yaml.hpp"
+#include "brace/io/yaml/sbw_yaml.hpp"
 
 namespace {
 using namespace brace;

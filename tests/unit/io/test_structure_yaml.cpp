@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "brace/core/error.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 
 using namespace brace;
 
@@ -84,6 +86,28 @@ supports: [{node: 9}]
     EXPECT_NE(w.find("used twice"), std::string::npos) << w;
     EXPECT_NE(w.find("did you mean 'properties'"), std::string::npos) << w;
     EXPECT_NE(w.find("node 9 is not defined"), std::string::npos) << w;
+  }
+}
+
+TEST(StructureYaml, ABadNodePositionIsReportedWithoutAnInternalError) {
+  // A node whose position has a unit of mass, two components or text: the position's error,
+  // located, and no internal error from the member that uses the node (it reached map::at).
+  for (const char* position : {"[1 kg, 0, 0]", "[1, 0]", "[one, 0, 0]"}) {
+    const std::string bad = std::string("brace: 1\nnodes:\n  - {id: 1, position: [0, 0, 0]}\n  - {id: 2, position: ") +
+                            position + "}\nmembers:\n  - name: beam\n    nodes: [1, 2]\n    element_ids_from: 1\n" +
+                            "    properties: {EA: 1, GJ: 1, EI_zz: 1}\nsupports: [{node: 1}]\n";
+    try {
+      (void)io::read_structure_yaml_string(bad, "bad.yaml");
+      FAIL() << "expected InputErrors for " << position;
+    } catch (const InputErrors& e) {
+      const std::string w = e.what();
+      std::printf("position %s: %s\n", position, w.c_str());
+      EXPECT_NE(w.find("bad.yaml:4"), std::string::npos) << w;
+      EXPECT_NE(w.find("position"), std::string::npos) << w;
+      EXPECT_EQ(w.find("map::at"), std::string::npos) << w;
+    } catch (const std::exception& e) {
+      FAIL() << "not an input error for " << position << ": " << e.what();
+    }
   }
 }
 

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "brace/core/error.hpp"
-#include "brace/io/study_yaml.hpp"
+#include "brace/io/yaml/study_yaml.hpp"
 
 namespace {
 using namespace brace;

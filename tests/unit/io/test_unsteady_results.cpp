@@ -1,6 +1,6 @@
-// Writers of the unsteady results (io/unsteady_results.hpp): the .npy layout of NEP 1
+// Writers of the unsteady results (io/results/unsteady_results.hpp): the .npy layout of NEP 1
 // (numpy.lib.format, version 1.0), round trips, and the GAF and panel tables.
-#include "brace/io/unsteady_results.hpp"
+#include "brace/io/results/unsteady_results.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Legacy VTK output of lifting-surface meshes: the files are read back by a small parser of
 // the legacy format and checked against the mesh (counts, coordinates, winding, fields).
-#include "brace/io/vtk.hpp"
+#include "brace/io/results/vtk.hpp"
 
 #include <algorithm>
 #include <cmath>

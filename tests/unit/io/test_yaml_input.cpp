@@ -1,4 +1,4 @@
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 
 #include <cstdint>
 #include <filesystem>

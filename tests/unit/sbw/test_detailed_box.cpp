@@ -19,6 +19,7 @@
 #include "brace/sbw/detailed_box.hpp"
 #include "brace/structure/assembly.hpp"
 #include "brace/structure/eigen_analysis.hpp"
+#include "support/sbw_models.hpp"
 #ifdef BRACE_SBW_TEST_WITH_IO
 #include <sstream>
 
@@ -37,18 +38,10 @@ namespace structure = brace::structure;
 
 namespace {
 
-const SbwConfiguration& reference() {
-  static const SbwConfiguration c = SbwConfiguration::seed_reference();
-  return c;
-}
-const SbwModel& beam_model() {
-  static const SbwModel m = build_sbw_model(reference());
-  return m;
-}
-const DetailedBoxModel& box_model() {
-  static const DetailedBoxModel m = build_detailed_box(reference(), beam_model());
-  return m;
-}
+using brace::test::mac;
+const SbwConfiguration& reference() { return brace::test::sbw_reference(); }
+const SbwModel& beam_model() { return brace::test::sbw_beam_model(); }
+const DetailedBoxModel& box_model() { return brace::test::sbw_box_model(); }
 
 struct Modes {
   structure::AssembledModel assembled;
@@ -80,42 +73,14 @@ const Modes& box_modes() {
 Eigen::MatrixXd beam_axis_vectors() {
   const SbwModel& b = beam_model();
   const DetailedBoxModel& x = box_model();
-  const auto& r = beam_modes().result;
-  const Eigen::Vector3d d = x.section_frame.col(1);
-  Eigen::MatrixXd v(4 * (static_cast<int>(x.stations.size()) - 1), r.shapes.cols());
   for (std::size_t k = 1; k < x.stations.size(); ++k) {
     const int idx = b.model.node_index(b.wing_nodes[k], "test");
     EXPECT_LT((b.model.nodes[static_cast<std::size_t>(idx)].position - x.stations[k].axis_point).norm(), 1e-9);
-    for (int j = 0; j < r.shapes.cols(); ++j) {
-      const auto row = static_cast<Eigen::Index>(4 * (k - 1));
-      v.block(row, j, 3, 1) = r.shapes.block(6 * idx, j, 3, 1);
-      v(row + 3, j) = 0.5 * x.stations[k].normal_chord * d.dot(Eigen::Vector3d(r.shapes.block(6 * idx + 3, j, 3, 1)));
-    }
   }
-  return v;
+  return brace::test::beam_axis_vectors(b, x, beam_modes().result);
 }
 
-Eigen::MatrixXd box_axis_vectors() {
-  const DetailedBoxModel& x = box_model();
-  const auto& r = box_modes().result;
-  const Eigen::Vector3d d = x.section_frame.col(1);
-  Eigen::MatrixXd v(4 * (static_cast<int>(x.stations.size()) - 1), r.shapes.cols());
-  for (int j = 0; j < r.shapes.cols(); ++j) {
-    const Eigen::MatrixXd a = brace::sbw::station_axis_motion(x, r.shapes.col(j));
-    for (std::size_t k = 1; k < x.stations.size(); ++k) {
-      const auto row = static_cast<Eigen::Index>(4 * (k - 1));
-      v.block(row, j, 3, 1) = a.block(0, static_cast<Eigen::Index>(k), 3, 1);
-      v(row + 3, j) =
-          0.5 * x.stations[k].normal_chord * d.dot(Eigen::Vector3d(a.block(3, static_cast<Eigen::Index>(k), 3, 1)));
-    }
-  }
-  return v;
-}
-
-double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const double ab = a.dot(b);
-  return ab * ab / (a.squaredNorm() * b.squaredNorm());
-}
+Eigen::MatrixXd box_axis_vectors() { return brace::test::box_axis_vectors(box_model(), box_modes().result); }
 
 /// Flap (vertical) share of a mode's axis motion: sum w^2 / sum |u|^2 over the stations.
 double vertical_share(const Eigen::MatrixXd& v, int j) {

@@ -27,6 +27,7 @@
 #include "brace/structure/eigen_analysis.hpp"
 #include "brace/structure/material.hpp"
 #include "brace/structure/static_analysis.hpp"
+#include "support/sbw_models.hpp"
 
 namespace structure = brace::structure;
 namespace aeroelastic = brace::aeroelastic;
@@ -171,18 +172,9 @@ namespace {
 // ---------------------------------------------------------------------------------------
 // 2. The strut-braced wing: the beam model, its 1 g trim, the detailed model and its preload.
 
-const SbwConfiguration& reference() {
-  static const SbwConfiguration c = SbwConfiguration::seed_reference();
-  return c;
-}
-const SbwModel& beam_model() {
-  static const SbwModel m = brace::sbw::build_sbw_model(reference());
-  return m;
-}
-const DetailedBoxModel& box_model() {
-  static const DetailedBoxModel m = brace::sbw::build_detailed_box(reference(), beam_model());
-  return m;
-}
+const SbwConfiguration& reference() { return brace::test::sbw_reference(); }
+const SbwModel& beam_model() { return brace::test::sbw_beam_model(); }
+const DetailedBoxModel& box_model() { return brace::test::sbw_box_model(); }
 const structure::AssembledModel& beam_assembled() {
   static const structure::AssembledModel a(beam_model().model);
   return a;
@@ -393,39 +385,10 @@ const structure::ModesResult& box_modes(bool preloaded) {
 /// Axis motion (translation, twist x c_n / 2) at the box stations but the clamp, as in
 /// test_detailed_box.cpp: the beam's nodes, the box's least-squares section motion.
 Eigen::MatrixXd beam_axis_vectors(const structure::ModesResult& r) {
-  const SbwModel& b = beam_model();
-  const DetailedBoxModel& x = box_model();
-  const Eigen::Vector3d d = x.section_frame.col(1);
-  Eigen::MatrixXd v(4 * (static_cast<int>(x.stations.size()) - 1), r.shapes.cols());
-  for (std::size_t k = 1; k < x.stations.size(); ++k) {
-    const int idx = b.model.node_index(b.wing_nodes[k], "test");
-    for (int j = 0; j < r.shapes.cols(); ++j) {
-      const auto row = static_cast<Eigen::Index>(4 * (k - 1));
-      v.block(row, j, 3, 1) = r.shapes.block(6 * idx, j, 3, 1);
-      v(row + 3, j) = 0.5 * x.stations[k].normal_chord * d.dot(Eigen::Vector3d(r.shapes.block(6 * idx + 3, j, 3, 1)));
-    }
-  }
-  return v;
+  return brace::test::beam_axis_vectors(beam_model(), box_model(), r);
 }
-Eigen::MatrixXd box_axis_vectors(const structure::ModesResult& r) {
-  const DetailedBoxModel& x = box_model();
-  const Eigen::Vector3d d = x.section_frame.col(1);
-  Eigen::MatrixXd v(4 * (static_cast<int>(x.stations.size()) - 1), r.shapes.cols());
-  for (int j = 0; j < r.shapes.cols(); ++j) {
-    const Eigen::MatrixXd a = brace::sbw::station_axis_motion(x, r.shapes.col(j));
-    for (std::size_t k = 1; k < x.stations.size(); ++k) {
-      const auto row = static_cast<Eigen::Index>(4 * (k - 1));
-      v.block(row, j, 3, 1) = a.block(0, static_cast<Eigen::Index>(k), 3, 1);
-      v(row + 3, j) =
-          0.5 * x.stations[k].normal_chord * d.dot(Eigen::Vector3d(a.block(3, static_cast<Eigen::Index>(k), 3, 1)));
-    }
-  }
-  return v;
-}
-double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const double ab = a.dot(b);
-  return ab * ab / (a.squaredNorm() * b.squaredNorm());
-}
+Eigen::MatrixXd box_axis_vectors(const structure::ModesResult& r) { return brace::test::box_axis_vectors(box_model(), r); }
+using brace::test::mac;
 
 /// The a priori shear-flexibility estimate of the detailed model's frequency ratio for beam
 /// mode j: the Euler-Bernoulli beam mode's shear forces V_y, V_z (element end forces k_e u_e)

@@ -10,6 +10,7 @@
 
 #include "brace/aeroelastic/spline.hpp"
 #include "brace/core/error.hpp"
+#include "support/sbw_models.hpp"
 #include "brace/sbw/generator.hpp"
 #include "brace/structure/assembly.hpp"
 #include "brace/structure/eigen_analysis.hpp"
@@ -24,15 +25,8 @@ namespace structure = brace::structure;
 
 namespace {
 
-const SbwConfiguration& reference() {
-  static const SbwConfiguration c = SbwConfiguration::seed_reference();
-  return c;
-}
-
-const SbwModel& reference_model() {
-  static const SbwModel m = build_sbw_model(reference());
-  return m;
-}
+const SbwConfiguration& reference() { return brace::test::sbw_reference(); }
+const SbwModel& reference_model() { return brace::test::sbw_beam_model(); }
 
 const structure::Node& node(const SbwModel& m, structure::NodeId id) {
   return m.model.nodes[static_cast<std::size_t>(m.model.node_index(id, "test"))];

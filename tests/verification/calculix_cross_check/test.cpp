@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "brace/core/error.hpp"
-#include "brace/io/calculix.hpp"
+#include "brace/io/calculix/calculix.hpp"
 #include "brace/sbw/detailed_box.hpp"
 #include "brace/sbw/generator.hpp"
 #include "brace/structure/eigen_analysis.hpp"

@@ -27,6 +27,7 @@
 /// The library does not print: the stages report through `progress` (one line each, with
 /// their timings) and the caller prints the results.
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -38,10 +39,10 @@
 #include "brace/aeroelastic/generalized_forces.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/geometry/lifting_surface.hpp"
-#include "brace/io/aero_yaml.hpp"
-#include "brace/io/aeroelastic_yaml.hpp"
-#include "brace/io/flutter_results.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
+#include "brace/io/results/flutter_results.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 
 namespace brace::io {
@@ -107,6 +108,21 @@ struct FlutterChainResult {
 /// divergence) are statuses in the results, never exceptions.
 [[nodiscard]] FlutterChainResult run_flutter_chain(const FlutterChainInput& in,
                                                    const std::function<void(const std::string&)>& progress = {});
+
+/// The files of one flutter mode shape (VTK legacy), relative to the folder they were written to;
+/// empty when not written.
+struct FlutterModeShapeFiles {
+  std::string structure_vtk;  ///< <stem>_structure.vtk: the structure's DOFs (modes from the structure)
+  std::string points_vtk;     ///< <stem>_points.vtk: the points of the modes given at points
+  std::string aero_vtk;       ///< <stem>_aero.vtk: h on the boxes
+};
+/// Writes the flutter mode of modal participation `q` (io::crossing_shape of a crossing) of a run
+/// of run_flutter_chain(in): on the structure or on the points, normalised so that the largest
+/// translation is 1 and real (io::normalise_shape), and h on the boxes with the same complex
+/// factor. `title` goes into each file's header. Throws brace::Error when a file cannot be written.
+FlutterModeShapeFiles write_flutter_mode_vtk(const std::filesystem::path& dir, const std::string& stem,
+                                             const std::string& title, const FlutterChainInput& in,
+                                             const FlutterChainResult& run, const Eigen::VectorXcd& q);
 
 /// The atmosphere of a case, as the CLI prints it: "ISA 3000 m (rho 0.909122 kg/m^3)",
 /// "rho 1.225 kg/m^3", or "matched point, M 0.45 at 41 altitudes 0..10000 m".

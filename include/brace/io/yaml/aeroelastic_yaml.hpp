@@ -27,7 +27,7 @@
 #include "brace/aeroelastic/spline.hpp"
 #include "brace/core/error.hpp"
 #include "brace/geometry/lifting_surface.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 
 namespace brace::io {

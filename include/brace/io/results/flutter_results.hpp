@@ -16,7 +16,7 @@
 
 #include "brace/aeroelastic/divergence.hpp"
 #include "brace/aeroelastic/flutter.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 #include "brace/structure/model.hpp"
 
 namespace brace::io {

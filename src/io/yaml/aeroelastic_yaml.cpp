@@ -1,4 +1,4 @@
-#include "brace/io/aeroelastic_yaml.hpp"
+#include "brace/io/yaml/aeroelastic_yaml.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "brace/aeroelastic/atmosphere.hpp"
 #include "brace/core/error.hpp"
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 #include "brace/core/text.hpp"
 #include "io/detail/model_common.hpp"
 

@@ -1,4 +1,4 @@
-#include "brace/io/structure_results.hpp"
+#include "brace/io/results/structure_results.hpp"
 
 namespace brace::io {
 

@@ -1,4 +1,4 @@
-#include "brace/io/aero_yaml.hpp"
+#include "brace/io/yaml/aero_yaml.hpp"
 
 #include <cmath>
 #include <functional>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 #include "brace/core/text.hpp"
 #include "io/detail/model_common.hpp"
 #include "io/detail/suggest.hpp"

@@ -1,5 +1,5 @@
 // CalculiX deck writer, .dat eigenvalue reader and runner (see calculix.hpp for the mapping).
-#include "brace/io/calculix.hpp"
+#include "brace/io/calculix/calculix.hpp"
 
 #include <algorithm>
 #include <array>
@@ -338,7 +338,7 @@ void write_calculix_input(std::ostream& out, const Model& model, const CalculixO
   const auto old_flags = out.flags();
   out << "*HEADING\n"
       << (options.heading.empty() ? (model.name.empty() ? "brace model" : model.name) : options.heading)
-      << "\n** written by brace (io/calculix.hpp): SI units [m, kg, s, N]\n";
+      << "\n** written by brace (io/calculix/calculix.hpp): SI units [m, kg, s, N]\n";
   out << "*NODE, NSET=NALL\n";
   for (const auto& n : model.nodes)
     if (used.contains(n.id.value))

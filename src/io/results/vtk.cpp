@@ -1,4 +1,4 @@
-#include "brace/io/vtk.hpp"
+#include "brace/io/results/vtk.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "brace/core/error.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 
 namespace brace::io {
 

@@ -25,7 +25,7 @@
 
 #include "brace/aero/unsteady_loads.hpp"
 #include "brace/geometry/lifting_surface.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 
 namespace brace::io {
 

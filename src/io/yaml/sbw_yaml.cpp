@@ -1,5 +1,5 @@
 // The strut-braced wing configuration in YAML (see sbw_yaml.hpp).
-#include "brace/io/sbw_yaml.hpp"
+#include "brace/io/yaml/sbw_yaml.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -31,7 +31,7 @@
 #include <string>
 #include <string_view>
 
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 #include "brace/sbw/configuration.hpp"
 
 namespace brace::io {

@@ -1,4 +1,4 @@
-#include "brace/io/unsteady_results.hpp"
+#include "brace/io/results/unsteady_results.hpp"
 
 #include <bit>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "brace/io/flutter_results.hpp"
+#include "brace/io/results/flutter_results.hpp"
 
 #include <cmath>
 #include <complex>

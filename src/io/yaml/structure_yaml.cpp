@@ -1,4 +1,4 @@
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -6,7 +6,7 @@
 #include <set>
 
 #include "brace/core/error.hpp"
-#include "brace/io/yaml_input.hpp"
+#include "brace/io/yaml/yaml_input.hpp"
 #include "io/detail/model_common.hpp"
 
 namespace brace::io {
@@ -194,7 +194,10 @@ class Reader {
       if (!pv.has(key)) errors_.add(pv.error("missing required property '" + std::string(key) + "'"));
     if (!pv.has("EI_yy") && !pv.has("EI_zz"))
       errors_.add(pv.error("missing bending stiffness: give EI_yy and EI_zz (or one of them for both)"));
-    const Eigen::Vector3d pa = positions_.at(a.value), pb = positions_.at(b.value);
+    const auto ia = positions_.find(a.value), ib = positions_.find(b.value);
+    if (ia == positions_.end() || ib == positions_.end())
+      return;  // an end node's position had an error (recorded where it is): nothing to build on it
+    const Eigen::Vector3d pa = ia->second, pb = ib->second;
     info.nodes.push_back(a);
     for (int i = 1; i < n; ++i) {
       structure::Node nd;

@@ -1,8 +1,8 @@
 // The study file (see study_yaml.hpp and docs/studies.md).
-#include "brace/io/study_yaml.hpp"
+#include "brace/io/yaml/study_yaml.hpp"
 
 #include "brace/core/error.hpp"
-#include "brace/io/sbw_yaml.hpp"
+#include "brace/io/yaml/sbw_yaml.hpp"
 #include "brace/study/parameters.hpp"
 
 namespace brace::io {

@@ -1,4 +1,4 @@
-#include "brace/io/flutter_chain.hpp"
+#include "brace/io/yaml/flutter_chain.hpp"
 
 #include <fmt/core.h>
 
@@ -10,6 +10,7 @@
 #include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/core/text.hpp"
 #include "brace/core/timing.hpp"
+#include "brace/io/results/vtk.hpp"
 #include "brace/structure/assembly.hpp"
 
 namespace brace::io {
@@ -127,6 +128,44 @@ FlutterReference flutter_reference(const AeroelasticInput& ae, const AeroInput& 
   r.chord = ae.gaf.reference_chord ? *ae.gaf.reference_chord : r.aero.chord;
   r.semichord = 0.5 * r.chord;
   return r;
+}
+
+FlutterModeShapeFiles write_flutter_mode_vtk(const std::filesystem::path& dir, const std::string& stem,
+                                             const std::string& title, const FlutterChainInput& in,
+                                             const FlutterChainResult& run, const Eigen::VectorXcd& q) {
+  FlutterModeShapeFiles files;
+  const aeroelastic::ModalModel& mm = run.modal_model;
+  const AeroelasticInput& ae = *in.aeroelastic;
+  std::complex<double> scale = 1.0;  // of the normalised shape against the modal sum
+  if (ae.modes.source == AeroelasticModesInput::Source::kStructure) {
+    const Eigen::VectorXcd u0 = mm.structural_shapes.cast<std::complex<double>>() * q;
+    const Eigen::VectorXcd u = normalise_shape(u0, true);
+    Eigen::Index i0 = 0;
+    u0.cwiseAbs().maxCoeff(&i0);
+    scale = u0.cwiseAbs().maxCoeff() > 0.0 ? u[i0] / u0[i0] : 1.0;
+    files.structure_vtk = stem + "_structure.vtk";
+    write_structure_shape_vtk(dir / files.structure_vtk, in.structure->model, u, title);
+  } else {
+    Eigen::VectorXcd full = q;  // the participation of every column of the points' file
+    if (!ae.modes.selected.empty()) {
+      full = Eigen::VectorXcd::Zero(ae.modes.points.dz.cols());
+      for (std::size_t k = 0; k < ae.modes.selected.size(); ++k)
+        full[ae.modes.selected[k]] = q[static_cast<Eigen::Index>(k)];
+    }
+    const Eigen::VectorXcd dz0 = ae.modes.points.dz.cast<std::complex<double>>() * full;
+    const Eigen::VectorXcd dz = normalise_shape(dz0, false);
+    Eigen::Index i0 = 0;
+    dz0.cwiseAbs().maxCoeff(&i0);
+    scale = dz0.cwiseAbs().maxCoeff() > 0.0 ? dz[i0] / dz0[i0] : 1.0;
+    files.points_vtk = stem + "_points.vtk";
+    write_points_shape_vtk(dir / files.points_vtk, ae.modes.points.points, dz, title);
+  }
+  const geometry::Mesh& mesh = *in.mesh;
+  const Eigen::VectorXcd h = scale * (mm.shapes.h.cast<std::complex<double>>() * q);
+  files.aero_vtk = stem + "_aero.vtk";
+  write_mesh_vtk(dir / files.aero_vtk, mesh, {{"h_re", h.real()}, {"h_im", h.imag()}},
+                 mesh.symmetry != geometry::Symmetry::kNone);
+  return files;
 }
 
 std::string describe_atmosphere(const FlutterCase& c) {

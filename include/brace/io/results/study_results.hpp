@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Writing a study's results (atomically, io/results.hpp): table.csv (study::table_csv),
+/// Writing a study's results (atomically, io/results/results.hpp): table.csv (study::table_csv),
 /// table.json {"study", "parameters", "outputs", "reference_speed_m_s", "rows": [{"index",
 /// "parameters": {name: value}, "outputs": {name: value or null}, "status", "reason"}], "run":
 /// {counts, threads, ranks, seconds, reuse: {aic_hits, aic_misses, aic_sets, points_from_journal}},

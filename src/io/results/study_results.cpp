@@ -1,8 +1,8 @@
 // Writing a study's results (see study_results.hpp).
-#include "brace/io/study_results.hpp"
+#include "brace/io/results/study_results.hpp"
 
 #include "brace/core/error.hpp"
-#include "brace/io/results.hpp"
+#include "brace/io/results/results.hpp"
 #include "brace/study/results.hpp"
 
 namespace brace::io {

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "brace/io/results.hpp"
-#include "brace/io/structure_yaml.hpp"
+#include "brace/io/results/results.hpp"
+#include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/eigen_analysis.hpp"
 #include "brace/structure/static_analysis.hpp"
 
