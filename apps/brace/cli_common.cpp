@@ -2,9 +2,12 @@
 
 #include <fmt/core.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -141,6 +144,55 @@ std::vector<std::string> make_plots(const std::filesystem::path& json, const std
   }
   std::cerr << fmt::format("{}: {} plots in {:.2f} s\n", who, files.size(), watch.seconds());
   return files;
+}
+
+namespace {
+
+std::string reason(const std::error_code& ec) { return ec ? ec.message() : std::string("unknown reason"); }
+
+// Makes and removes a probe in `dir` (an existing folder): a subfolder when `folder`, else a file.
+void probe(const fs::path& dir, bool folder, const std::string& who, const fs::path& target) {
+  const fs::path p = dir / (".brace-write-check-" + std::to_string(::getpid()));
+  std::error_code ec;
+  if (folder) {
+    if (!fs::create_directory(p, ec))
+      throw OutputError(who + ": cannot write results to " + target.string() + ": cannot create a folder in " +
+                        dir.string() + " (" + reason(ec) + ")");
+    fs::remove(p, ec);
+    return;
+  }
+  std::FILE* f = std::fopen(p.c_str(), "w");
+  if (f == nullptr)
+    throw OutputError(who + ": cannot write results to " + target.string() + ": cannot create a file in " +
+                      dir.string() + " (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  fs::remove(p, ec);
+}
+
+}  // namespace
+
+void check_output_folder(const fs::path& dir, const std::string& who) {
+  std::error_code ec;
+  const fs::path target = dir.empty() ? fs::path(".") : dir;
+  if (fs::exists(target, ec)) {
+    if (!fs::is_directory(target, ec))
+      throw OutputError(who + ": cannot write results to " + target.string() + ": it is a file, not a folder");
+    probe(target, false, who, target);
+    return;
+  }
+  fs::path up = fs::absolute(target, ec).parent_path();
+  while (!up.empty() && !fs::exists(up, ec) && up != up.root_path()) up = up.parent_path();
+  if (!fs::is_directory(up, ec))
+    throw OutputError(who + ": cannot write results to " + target.string() + ": " + up.string() +
+                      " is a file, not a folder");
+  probe(up, true, who, target);
+}
+
+void check_output_file(const fs::path& file, const std::string& who) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw OutputError(who + ": cannot write " + file.string() + ": it is a folder");
+  check_output_folder(file.parent_path(), who);
 }
 
 }  // namespace brace::cli

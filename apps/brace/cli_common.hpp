@@ -16,8 +16,22 @@ namespace brace::cli {
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitUsage = 1;
 inline constexpr int kExitInput = 2;
+inline constexpr int kExitOutput = 8;
 inline constexpr int kExitInternal = 10;
 inline int exit_code_of(Status s) { return brace::exit_code(s); }
+
+/// An output location that cannot be written (exit code 8): the message names the path and why.
+class OutputError : public Error {
+ public:
+  explicit OutputError(const std::string& what) : Error(what) {}
+};
+/// Checks, before any computation, that the folder `dir` can hold results: it is a folder (or
+/// can be created: the nearest existing ancestor is a folder where a subfolder can be made) and
+/// a file can be written in it. Creates nothing that stays. Throws OutputError ("brace run:
+/// cannot write results to /proc/x: ...") otherwise. `who` opens the message.
+void check_output_folder(const std::filesystem::path& dir, const std::string& who);
+/// The same for a file to be written: its folder, and the file itself is not a folder.
+void check_output_file(const std::filesystem::path& file, const std::string& who);
 
 /// Reads the model file, or the built-in example when `path` is empty.
 io::StructureInput load_model(const std::string& path);

@@ -114,7 +114,10 @@ void register_envelope(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", a->out, "results folder (created if needed; default brace-envelope)");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->add_flag("--no-plots", a->no_plots, "do not run scripts/plot_envelope.py");
-  sub->callback([a, &exit_code] { exit_code = run_envelope(*a); });
+  sub->callback([a, &exit_code] {
+    check_output_folder(a->out, "brace envelope");
+    exit_code = run_envelope(*a);
+  });
 }
 
 }  // namespace brace::cli

@@ -90,7 +90,10 @@ void register_export_nastran(CLI::App& app, int& exit_code) {
   sub->add_flag("--with-aero", a->with_aero,
                 "also write the aerodynamic model and its splines (the file's aerodynamics and aeroelastic.splines "
                 "sections): AERO, CAERO1, PAERO1, AEFACT, SPLINE1/SPLINE2, SET1");
-  sub->callback([a, &exit_code] { exit_code = run_export(*a); });
+  sub->callback([a, &exit_code] {
+    check_output_file(a->out, "brace export-nastran");
+    exit_code = run_export(*a);
+  });
 }
 
 }  // namespace brace::cli

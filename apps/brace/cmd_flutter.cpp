@@ -204,6 +204,7 @@ void register_flutter(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-plots", *no_plots, "do not run scripts/plot_flutter.py (python3 + matplotlib) for the V-g plots");
   sub->add_flag("--no-vtk", *no_vtk, "do not write the flutter mode shapes as VTK");
   sub->callback([model, out, no_plots, no_vtk, &exit_code] {
+    check_output_folder(*out, "brace flutter");
     nlohmann::json results{{"model", *model}};
     std::vector<std::string> written;
     const int code = run_flutter(*model, *out, !*no_plots, !*no_vtk, results, written);

@@ -141,6 +141,9 @@ void register_nastran(CLI::App& app, int& exit_code) {
                   "(NASTRAN's PK linear spline of Re Q and Im Q / k); K and KE interpolate linearly")
       ->check(CLI::IsMember({"spline", "linear"}));
   sub->callback([=, &exit_code] {
+    for (const std::string* f : {json.get(), op4.get(), dmig.get(), punch_out.get()})
+      if (!f->empty()) check_output_file(*f, "brace nastran");
+    if (!plot_dir->empty()) check_output_folder(*plot_dir, "brace nastran");
     exit_code = run_nastran(*deck, *json, *plot_dir, *aero, *skip, !*no_plots, *quiet, *p_method, *k_interpolation,
                             *punch, *op4, *dmig, *punch_out);
   });

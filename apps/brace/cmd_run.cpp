@@ -65,6 +65,7 @@ void register_run(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", *out, "results folder (created if needed)");
   sub->callback([model, out, &exit_code] {
+    check_output_folder(*out, "brace run");  // before any computation (issue 19 item 5)
     if (model->empty()) {
       // The main job: the strut-braced wing reference analysis on the built-in aircraft.
       exit_code = run_sbw_reference(sbw::SbwConfiguration::seed_reference(), sbw::ReferenceOptions{}, *out, true);

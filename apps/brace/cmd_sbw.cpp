@@ -244,6 +244,8 @@ void register_sbw(CLI::App& app, int& exit_code) {
     o.load_factor = *load_factor;
     std::string folder = *out;
     if (folder.empty() && !json->empty()) folder = fs::path(*json).parent_path().string();
+    if (!json->empty()) check_output_file(*json, "brace sbw");
+    if (!folder.empty()) check_output_folder(folder, "brace sbw");
     exit_code = run_sbw_reference(c, o, folder.empty() && !json->empty() ? "." : folder, true);
     if (!json->empty() && fs::path(*json).filename() != "results.json") {
       const fs::path src = fs::path(folder.empty() ? "." : folder) / "results.json";

@@ -33,6 +33,12 @@ struct Common {
   std::string csv;
 };
 
+// The output files of a structural command, checked before any computation.
+void check_outputs(const Common& c, const std::string& who) {
+  for (const std::string* f : {&c.json, &c.csv})
+    if (!f->empty()) check_output_file(*f, who);
+}
+
 void add_common(CLI::App* sub, Common& c) {
   sub->add_option("model", c.model, "model file (YAML, docs/model-format.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--json", c.json, "write the result as JSON (with provenance) to this file");
@@ -63,6 +69,7 @@ void register_structure_commands(CLI::App& app, int& exit_code) {
     add_common(sub, *c);
     sub->add_option("--load-case", *lc, "load case name (default: the first of the model)");
     sub->callback([c, lc, &exit_code] {
+      check_outputs(*c, "brace static");
       const io::StructureInput in = load_model(c->model);
       const structure::AssembledModel am(in.model);
       if (am.model().load_cases.empty()) throw InputError({c->model, 0, 0, "load_cases"}, "the model has no load case");
@@ -91,6 +98,7 @@ void register_structure_commands(CLI::App& app, int& exit_code) {
         ->check(CLI::IsMember({"refined", "standard"}));
     sub->add_flag("--shapes", *shapes, "include the mode shapes in the JSON");
     sub->callback([c, o, form, shapes, &exit_code] {
+      check_outputs(*c, "brace modes");
       const io::StructureInput in = load_model(c->model);
       const structure::AssembledModel am(in.model);
       o->preload_form = parse_form(*form);
@@ -118,6 +126,7 @@ void register_structure_commands(CLI::App& app, int& exit_code) {
     sub->add_option("--form", *form, "refined (iterated, seed Eqs 3.66-3.73) or standard (Gallagher-Lee)")
         ->check(CLI::IsMember({"refined", "standard"}));
     sub->callback([c, o, lc, form, &exit_code] {
+      check_outputs(*c, "brace buckling");
       const io::StructureInput in = load_model(c->model);
       const structure::AssembledModel am(in.model);
       if (am.model().load_cases.empty()) throw InputError({c->model, 0, 0, "load_cases"}, "the model has no load case");

@@ -52,6 +52,7 @@ int run(const Args& a, int& exit_code) {
   const fs::path dir = a.out.empty() ? fs::path("brace-study-" + file_safe(s.name)) : fs::path(a.out);
   std::string signature = s.signature();
   for (const auto& f : in.files) signature += "\nfile " + io::sha256_file_hex(f);
+  if (root) check_output_folder(dir, "brace study");  // before any point is computed
   const fs::path journal = dir / "journal.jsonl";
   const auto outputs = study::resolved_outputs(s);
 

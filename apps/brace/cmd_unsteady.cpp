@@ -189,6 +189,7 @@ void register_unsteady(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"npy", "csv", "none"}));
   sub->add_flag("--no-vtk", *no_vtk, "do not write the complex pressures as VTK");
   sub->callback([model, out, format, no_vtk, &exit_code] {
+    check_output_folder(*out, "brace unsteady");
     const io::AeroInput in = io::read_aero_yaml_file(*model);
     std::cout << "brace unsteady: " << (in.name.empty() ? *model : in.name) << "\n";
     nlohmann::json results{{"model", in.name}, {"source", in.source}};

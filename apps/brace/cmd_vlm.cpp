@@ -121,6 +121,7 @@ void register_vlm(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", *out, "results folder (created if needed)");
   sub->add_flag("--no-vtk", *no_vtk, "do not write the VTK mesh");
   sub->callback([model, out, no_vtk, &exit_code] {
+    check_output_folder(*out, "brace vlm");
     const io::AeroInput in = io::read_aero_yaml_file(*model);
     std::cout << "brace vlm: " << (in.name.empty() ? *model : in.name) << "\n";
     nlohmann::json results{{"model", in.name}, {"source", in.source}};

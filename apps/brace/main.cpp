@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kExitUsage;
+  } catch (const OutputError& e) {
+    std::cerr << "brace: output error: " << e.what() << "\n";
+    return kExitOutput;
   } catch (const brace::InputErrors& e) {
     std::cerr << "brace: " << e.what() << "\n";
     return kExitInput;

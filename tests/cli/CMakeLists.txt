@@ -129,6 +129,15 @@ brace_cli_test(error_flutter_unknown_key 2 "flutter_unknown_key\\.yaml:39:[0-9]+
                ${BRACE_EXE} flutter ${IN}/flutter_unknown_key.yaml -o bad_error_flutter_unknown_key)
 brace_cli_test(error_flutter_no_section 2 "no 'aeroelastic' section" ${BRACE_EXE} flutter ${EX}/rectangular_wing_unsteady.yaml -o bad_error_flutter_no_section)
 
+# Output locations that cannot be written are refused before any computation, exit 8 (issue 19
+# item 5: the whole computation ran, then "internal error: filesystem error", exit 10).
+brace_cli_test(output_error_proc 8 "output error: brace run: cannot write results to /proc/brace-cannot-write: cannot create a folder in /proc"
+               ${BRACE_EXE} run -o /proc/brace-cannot-write)
+brace_cli_test(output_error_file 8 "output error: brace flutter: cannot write results to .*CMakeLists\\.txt: it is a file, not a folder"
+               ${BRACE_EXE} flutter ${EX}/typical_wing_flutter.yaml -o ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+brace_cli_test(output_error_json 8 "output error: brace nastran: cannot write results to /proc/x: cannot create a folder in /proc"
+               ${BRACE_EXE} nastran ${EX}/nastran/small_wing.bdf --json /proc/x/small_wing.json --no-plots)
+
 # brace nastran: the example deck, its JSON, and the refusals
 brace_cli_test(nastran_example 0 "R E A L   E I G E N V A L U E S.*FLUTTER  SUMMARY.*flutter +point +3 +V = 177\\.[0-9]+"
                ${BRACE_EXE} nastran ${EX}/nastran/small_wing.bdf --json nastran-results/small_wing.json --no-plots)
