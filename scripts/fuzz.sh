@@ -25,7 +25,7 @@ fi
 mkdir -p "$out/corpus"
 sources=(fuzz/nastran_reader_fuzz.cpp src/io/nastran/lexer.cpp src/io/nastran/value.cpp src/io/nastran/control.cpp
          src/io/nastran/bulk_reader.cpp src/io/nastran/bulk_data.cpp src/io/nastran/reader.cpp
-         src/io/detail/suggest.cpp src/core/error.cpp)
+         src/io/detail/suggest.cpp src/core/error.cpp src/core/text.cpp)
 echo "fuzz: building $out/nastran_reader_fuzz"
 clang++ -std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
   -fno-sanitize-recover=undefined -Iinclude -Isrc "${sources[@]}" -o "$out/nastran_reader_fuzz"

@@ -36,7 +36,12 @@ DivergenceResult solve_divergence(const Eigen::MatrixXd& K, const Eigen::MatrixX
     const std::complex<double> q = beta[j] / alpha[j];
     if (!(q.real() > 0.0) || std::abs(q.imag()) > 1e-8 * std::abs(q)) continue;
     Eigen::VectorXd v = ges.eigenvectors().col(j).real();
-    if (v.norm() > 0.0) v /= v.norm();
+    if (!(v.norm() > 0.0) || !std::isfinite(q.real())) continue;
+    v /= v.norm();
+    // A root only where the aerodynamic stiffness can balance the structure's: q Q0 v of the size
+    // of K v (equal at an exact root). A Q(0) that is zero to rounding (boxes that do not move)
+    // fails this (it gave "q_D = 1 Pa, success"); the test does not depend on the accuracy of v.
+    if (!(q.real() * (Q0 * v).norm() > 1e-6 * (K * v).norm())) continue;
     roots.push_back({q.real(), v});
   }
   std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.q < b.q; });
