@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   set_arguments(argc, argv);
   CLI::App app{"brace: aeroelastic analysis of strut-braced and conventional wings\n"
                "Exit codes: 0 success, 1 usage, 2 input error, 3 not converged, 4 singular,\n"
-               "5 not positive definite, 6 no solution, 7 partial result, 10 internal error.",
+               "5 not positive definite, 6 no solution, 7 partial result, 8 output error, 10 internal error.",
                "brace"};
   app.set_version_flag("--version", std::string("brace ") + brace::kVersion);
   app.require_subcommand(1);
