@@ -30,7 +30,6 @@ io::StructureInput load_model(const std::string& path) {
   return io::read_structure_yaml_file(path);
 }
 
-std::string file_safe(const std::string& name) { return brace::file_safe(name); }
 
 void write_results_folder(const std::string& out, const std::string& json_name, nlohmann::json& results,
                           std::vector<std::string>& written, const std::string& model_path,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brace/core/status.hpp"
+#include "brace/core/text.hpp"
 #include "brace/io/yaml/aero_yaml.hpp"
 #include "brace/io/yaml/structure_yaml.hpp"
 
@@ -78,8 +79,6 @@ std::vector<std::string> make_plots(const std::filesystem::path& json, const std
 /// (and the VTK mesh) into `out`, fills `results`; returns the exit code of the worst status.
 int run_vlm(const io::AeroInput& in, const std::string& out, bool write_vtk, nlohmann::json& results,
             std::vector<std::string>& written);
-/// A load-case or condition name made safe for a file name (other characters become '_').
-std::string file_safe(const std::string& name);
 /// Adds provenance to `results` (its options: {"output": out} merged with `options`), writes it
 /// atomically as out/json_name (listed first in `written`) and prints where every file went.
 void write_results_folder(const std::string& out, const std::string& json_name, nlohmann::json& results,

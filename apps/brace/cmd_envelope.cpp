@@ -53,7 +53,8 @@ int run_envelope(const Args& a) {
   const study::FlutterEnvelopeResult r = study::run_flutter_envelope(config, o, progress);
   std::cout << r.report();
 
-  nlohmann::json j = io::envelope_to_json(r, o);
+  io::EnvelopeFiles files = io::envelope_files(r, o);
+  nlohmann::json& j = files.json;
   int worst = kExitSuccess;
   // A point that failed without a flutter speed sets the exit code; unconverged PK roots beside
   // a found crossing are a note of the point (and its status in the files).
@@ -61,7 +62,7 @@ int run_envelope(const Args& a) {
     for (const auto& p : c.points)
       if (!p.flutter_tas && p.status != Status::kSuccess && p.status != Status::kNoSolution)
         worst = std::max(worst, exit_code_of(p.status));
-  const io::CsvWriter csv = io::envelope_csv(r);
+  const io::CsvWriter& csv = files.csv;
 
   const fs::path dir(a.out);
   fs::create_directories(dir);

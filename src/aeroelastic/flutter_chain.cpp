@@ -48,9 +48,10 @@ GafTable gaf_table(const ModalShapes& shapes, const geometry::Mesh& mesh, double
     t.reference_semichord = ao.reference_semichord;
     t.k = ks;
     t.q = method.gaf_set(mesh, ks, samples, ao);
+    t.validate();  // (generalized_aerodynamic_forces validates its own table)
   }
   t.interpolation = options.interpolation;
-  t.validate();
+  if (t.interpolation != GafInterpolation::kLinear) t.validate();  // what the interpolation adds (k > 0)
   return t;
 }
 

@@ -23,7 +23,6 @@ namespace brace::sbw {
 namespace {
 
 using Clock = SteadyClock;
-double since(Clock::time_point t) { return seconds_since(t); }
 
 std::vector<double> default_velocities() {
   std::vector<double> v;
@@ -193,7 +192,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   ReferenceResult r;
   auto t0 = Clock::now();
   r.model = build_sbw_model(config, options.generator);
-  r.seconds.emplace_back("model", since(t0));
+  r.seconds.emplace_back("model", seconds_since(t0));
   say("model: " + std::to_string(r.model.model.nodes.size()) + " nodes, " + std::to_string(r.model.model.beams.size()) +
       " beams, " + std::to_string(r.model.mesh.n_panel()) + " boxes");
 
@@ -220,7 +219,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
     to.geometric_stiffness = config.compressive_force;
     r.trim = aeroelastic::solve_trim(am, vlm, transfer, to);
   }
-  r.seconds.emplace_back("trim", since(t0));
+  r.seconds.emplace_back("trim", seconds_since(t0));
   say("trim: " + r.trim.report());
 
   // 3. buckling margin of the trimmed internal forces
@@ -234,7 +233,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   } else {
     r.buckling_status = r.trim.status;
   }
-  r.seconds.emplace_back("buckling", since(t0));
+  r.seconds.emplace_back("buckling", seconds_since(t0));
 
   // 4-5. modes and flutter at the analysis condition
   const auto analysis = aeroelastic::standard_atmosphere(aeroelastic::GeometricAltitude{config.analysis_altitude});
@@ -248,7 +247,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   const structure::ModesResult m_pre = config.compressive_force && options.run_trim && r.trim.status == Status::kSuccess
                                            ? preloaded_modes(am, r.trim.axial_force, config.n_modes)
                                            : m_plain;
-  r.seconds.emplace_back("modes", since(t0));
+  r.seconds.emplace_back("modes", seconds_since(t0));
   say("modes: f1 = " + std::to_string(m_plain.frequency_hz[0]) + " Hz (with the 1 g preload " +
       std::to_string(m_pre.frequency_hz[0]) + " Hz)");
   aero::AicCache local;
@@ -268,7 +267,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
     solve_matched(r.without_preload, r.model, m_plain, r.analysis_density, r.speed_of_sound, b,
                   r.with_preload.flutter_speed ? r.with_preload.mach : guess, config.structural_damping, options, cache,
                   r);
-    r.seconds.emplace_back("flutter", since(t0));
+    r.seconds.emplace_back("flutter", seconds_since(t0));
   } else {
     r.with_preload.modes = m_pre;
     r.without_preload.modes = m_plain;
@@ -286,7 +285,7 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
                     config.structural_damping, options, cache, r);
     else
       r.cantilever.modes = m_cant;
-    r.seconds.emplace_back("cantilever", since(t0));
+    r.seconds.emplace_back("cantilever", seconds_since(t0));
   }
   r.aic_hits = cache.hits() - hits0;
   r.aic_misses = cache.misses() - misses0;

@@ -25,7 +25,6 @@ namespace atm = brace::aeroelastic;
 namespace {
 
 using Clock = SteadyClock;
-double since(Clock::time_point t) { return seconds_since(t); }
 
 // printf into a std::string (the study module does not link fmt).
 [[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
@@ -436,7 +435,7 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
       g.include_strut = false;
       cantilever_model = sbw::build_sbw_model(cf, g);
     }
-    out.seconds.emplace_back(fuel_label + ": model, trim, modes", since(t0));
+    out.seconds.emplace_back(fuel_label + ": model, trim, modes", seconds_since(t0));
 
     t0 = Clock::now();
     std::vector<CaseModel> models;
@@ -488,7 +487,7 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
       }
       say(line);
     }
-    out.seconds.emplace_back(fuel_label + ": flutter", since(t0));
+    out.seconds.emplace_back(fuel_label + ": flutter", seconds_since(t0));
   }
   for (auto& c : out.curves)
     for (const auto& p : c.points)
@@ -501,7 +500,7 @@ FlutterEnvelopeResult run_flutter_envelope(const sbw::SbwConfiguration& config, 
   out.aic_misses = cache->misses() - misses0;
   out.gaf_hits = solver.gaf_hits;
   out.gaf_misses = solver.gaf_misses;
-  out.seconds.emplace_back("total", since(t_all));
+  out.seconds.emplace_back("total", seconds_since(t_all));
   return out;
 }
 

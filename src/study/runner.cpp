@@ -27,7 +27,6 @@ namespace brace::study {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return seconds_since(t); }
 }  // namespace
 
 SerialKernels::SerialKernels() {
@@ -174,7 +173,7 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
       pr.failed += p.status == PointStatus::kFailed;
       pr.partial += p.status == PointStatus::kPartial;
       pr.last_index = p.index;
-      pr.elapsed = since(t_start);
+      pr.elapsed = seconds_since(t_start);
       const int n_new = pr.done - pr.resumed;
       pr.rate = pr.elapsed > 0.0 ? n_new / pr.elapsed : 0.0;
       pr.remaining = pr.rate > 0.0 ? (pr.total - pr.done) / pr.rate : 0.0;
@@ -223,7 +222,7 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
   r.aic_hits = share ? cache->hits() - hits0 : own_hits;
   r.aic_misses = share ? cache->misses() - misses0 : own_misses;
   r.aic_sets = share ? cache->size() : 0;  // without sharing each point's cache is gone
-  r.seconds = since(t_start);
+  r.seconds = seconds_since(t_start);
   r.point_seconds = point_seconds;
   return r;
 }

@@ -12,7 +12,6 @@ namespace brace::io::nastran {
 
 namespace {
 
-std::string upper(std::string_view s) { return to_upper(s); }
 
 
 // Splits "NAME rest" at the first character that is not a letter, digit or underscore.
@@ -20,7 +19,7 @@ std::pair<std::string, std::string_view> split_word(std::string_view s) {
   s = trim(s);
   std::size_t n = 0;
   while (n < s.size() && (std::isalnum(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
-  return {upper(s.substr(0, n)), trim(s.substr(n))};
+  return {to_upper(s.substr(0, n)), trim(s.substr(n))};
 }
 
 }  // namespace
@@ -107,7 +106,7 @@ ExecutiveControl parse_executive(const std::vector<ControlLine>& lines, const st
     if (word == "ID") {
       e.id = std::string(rest);
     } else if (word == "SOL") {
-      e.sol = upper(rest);
+      e.sol = to_upper(rest);
       if (auto [num, tail] = split_word(rest); !num.empty()) {
         if (auto v = parse_integer(num)) e.sol_number = *v;
       }
@@ -267,7 +266,7 @@ CaseControl parse_case_control(const std::vector<ControlLine>& lines, const std:
     if (word == "OUTPUT" && !rest.empty() && rest.front() == '(') {
       close_package();
       const auto close = rest.find(')');
-      package = "OUTPUT(" + upper(trim(rest.substr(1, close == std::string_view::npos ? rest.npos : close - 1))) + ")";
+      package = "OUTPUT(" + to_upper(trim(rest.substr(1, close == std::string_view::npos ? rest.npos : close - 1))) + ")";
       notes.push_back({line.source, package});
       package_note = notes.size() - 1;
       package_lines = 0;
@@ -299,7 +298,7 @@ CaseControl parse_case_control(const std::vector<ControlLine>& lines, const std:
         errors.emplace_back(locate(files, line.source, cmd.name), "unclosed '(' in the options of " + cmd.name);
         continue;
       }
-      cmd.options = upper(trim(rest.substr(1, close - 1)));
+      cmd.options = to_upper(trim(rest.substr(1, close - 1)));
       rest = trim(rest.substr(close + 1));
     }
     if (info->role == Role::kSet) {

@@ -41,7 +41,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) { return to_upper(s); }
 
 bool starts_with_ci(std::string_view s, std::string_view prefix) {
   if (s.size() < prefix.size()) return false;
@@ -57,7 +56,7 @@ std::string_view strip_comment(std::string_view s) {
   return dollar == std::string_view::npos ? s : s.substr(0, dollar);
 }
 
-bool is_cend(std::string_view raw) { return upper(trim(strip_comment(raw))) == "CEND"; }
+bool is_cend(std::string_view raw) { return to_upper(trim(strip_comment(raw))) == "CEND"; }
 
 // "BEGIN BULK", "BEGIN  BULK", "begin bulk": the words BEGIN and BULK.
 bool is_begin(std::string_view raw, std::string* what) {
@@ -66,7 +65,7 @@ bool is_begin(std::string_view raw, std::string* what) {
   std::string_view rest = s.substr(5);
   if (!rest.empty() && !is_space(rest.front())) return false;
   rest = trim(rest);
-  if (what != nullptr) *what = upper(rest);
+  if (what != nullptr) *what = to_upper(rest);
   return true;
 }
 

@@ -40,7 +40,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) { return to_upper(s); }
 
 // Fortran 1P,Ew.d: one digit before the point, d after, the exponent as E+dd, or +ddd
 // without the E when it needs three digits (so the field keeps its width w = d + 7).
@@ -200,7 +199,7 @@ class Op4Reader {
       for (std::size_t k = 0; k < here; ++k) {
         const std::size_t col = k * static_cast<std::size_t>(width_);
         const std::string text =
-            upper(trim(col < line.size() ? std::string_view(line).substr(col, static_cast<std::size_t>(width_)) : ""));
+            to_upper(trim(col < line.size() ? std::string_view(line).substr(col, static_cast<std::size_t>(width_)) : ""));
         const auto v = parse_real(text);
         if (!v || !std::isfinite(*v)) {
           fail(next_, "value " + std::to_string(k + 1) + " of the line (columns " + std::to_string(col + 1) + "-" +
@@ -217,7 +216,7 @@ class Op4Reader {
 
   void parse_format(std::size_t index, std::string text) {
     format_ = text;
-    text = upper(text);
+    text = to_upper(text);
     std::size_t i = 0;
     if (text.rfind("1P,", 0) == 0) i = 3;
     auto number = [&](int& value) {
@@ -327,9 +326,9 @@ class Op4Reader {
   }
 
   bool looks_like_values(const std::string& line) const {
-    const std::string t = upper(trim(line));
+    const std::string t = to_upper(trim(line));
     if (t.empty()) return false;
-    const std::string first = upper(
+    const std::string first = to_upper(
         trim(std::string_view(line).substr(0, std::min<std::size_t>(line.size(), static_cast<std::size_t>(width_)))));
     return parse_real(first).has_value() && first.find('.') != std::string::npos;
   }

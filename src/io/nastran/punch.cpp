@@ -37,7 +37,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string upper(std::string_view s) { return to_upper(s); }
 
 std::string_view columns(std::string_view line, std::size_t begin, std::size_t width) {
   if (begin >= line.size()) return {};
@@ -117,7 +116,7 @@ class PunchParser {
   }
 
   void header(std::string_view s, int number) {
-    const std::string head = upper(trim(s.substr(1)));
+    const std::string head = to_upper(trim(s.substr(1)));
     auto starts = [&](std::string_view key) { return head.rfind(key, 0) == 0; };
     if (starts("TITLE")) {
       finish_skip();
@@ -200,7 +199,7 @@ class PunchParser {
       return;
     }
     if (refused_) return;
-    const std::string text = upper(s);
+    const std::string text = to_upper(s);
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos) {
       error(number, 1, "$EIGENVALUE", "expected '$EIGENVALUE = lambda  MODE = n'");
@@ -251,7 +250,7 @@ class PunchParser {
 
   // Reads the value of field k (0..2) of a record; nullopt (and an error) when not a number.
   std::optional<double> value(std::string_view s, std::size_t k, int number, const std::string& what, bool required) {
-    const std::string text = upper(trim(columns(s, kValueColumn[k], kValueWidth)));
+    const std::string text = to_upper(trim(columns(s, kValueColumn[k], kValueWidth)));
     if (text.empty()) {
       if (required) {
         error(number, static_cast<int>(kValueColumn[k]) + 1, what,
@@ -272,7 +271,7 @@ class PunchParser {
 
   void record(std::string_view s, int number) {
     static constexpr std::array<const char*, 6> kComponent = {"T1", "T2", "T3", "R1", "R2", "R3"};
-    if (upper(trim(columns(s, 0, 6))) == "-CONT-") {
+    if (to_upper(trim(columns(s, 0, 6))) == "-CONT-") {
       if (!pending_) {
         if (!broken_record_) {
           error(number, 1, "-CONT-", "-CONT- line without its grid record (a 'id  G  T1 T2 T3' line must precede it)");
@@ -304,7 +303,7 @@ class PunchParser {
     broken_record_ = false;
     // "      101       G      ..." : id in columns 1-10, type in 11-18.
     const std::string id_text(trim(columns(s, 0, 10)));
-    const std::string type(upper(trim(columns(s, 10, 8))));
+    const std::string type(to_upper(trim(columns(s, 10, 8))));
     const auto id = parse_integer(id_text);
     if (!id || type.empty()) {
       error(number, 1, block_name_,

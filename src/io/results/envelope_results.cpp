@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <optional>
 
 #include "brace/sbw/configuration.hpp"
 
@@ -53,12 +52,9 @@ nlohmann::json point_json(const study::EnvelopePoint& p) {
 }
 
 
-// Both files in one pass over the curves.
-struct Files {
-  nlohmann::json json;
-  std::optional<CsvWriter> csv;
-};
-Files build(const study::FlutterEnvelopeResult& r, const study::FlutterEnvelopeOptions& o) {
+}  // namespace
+
+EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r, const study::FlutterEnvelopeOptions& o) {
   // A dense boundary for the plots (every 500 ft from sea level to the top altitude).
   const study::FlightEnvelope env(r.speeds, r.rules);
   const double top = r.required.empty() ? 45000.0 * sbw::kFoot : r.required.back().altitude;
@@ -181,16 +177,6 @@ Files build(const study::FlutterEnvelopeResult& r, const study::FlutterEnvelopeO
   j["seconds"] = st;
 
   return {std::move(j), std::move(csv)};
-}
-
-}  // namespace
-
-nlohmann::json envelope_to_json(const study::FlutterEnvelopeResult& r, const study::FlutterEnvelopeOptions& o) {
-  return build(r, o).json;
-}
-
-CsvWriter envelope_csv(const study::FlutterEnvelopeResult& r) {
-  return std::move(*build(r, {}).csv);
 }
 
 }  // namespace brace::io

@@ -13,11 +13,14 @@
 
 namespace brace::io {
 
-/// The JSON of a run with its options (the Mach limit and quantum and the PK sweep it used);
-/// without provenance (the caller adds it).
-[[nodiscard]] nlohmann::json envelope_to_json(const study::FlutterEnvelopeResult& r,
-                                              const study::FlutterEnvelopeOptions& options);
-/// curve, case, fuel_kg, requirement, altitude, ..., margin, status, aero_valid, note.
-[[nodiscard]] CsvWriter envelope_csv(const study::FlutterEnvelopeResult& r);
+/// The two files of a run with its options (the Mach limit and quantum and the PK sweep it used):
+/// the JSON without provenance (the caller adds it) and the CSV (curve, case, fuel_kg,
+/// requirement, altitude, ..., margin, status, aero_valid, note; one row per curve and altitude).
+struct EnvelopeFiles {
+  nlohmann::json json;
+  CsvWriter csv;
+};
+[[nodiscard]] EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r,
+                                           const study::FlutterEnvelopeOptions& options);
 
 }  // namespace brace::io
