@@ -16,7 +16,7 @@
 #include "brace/core/error.hpp"
 #include "brace/io/results/envelope_results.hpp"
 #include "brace/io/results/results.hpp"
-#include "brace/study/envelope.hpp"
+#include "brace/sbw/flutter_envelope.hpp"
 #include "cli_common.hpp"
 
 namespace brace::cli {
@@ -42,7 +42,7 @@ int run_envelope(const Args& a) {
                      "YAML strut-braced-wing models are not read by this build (include/brace/io/yaml/sbw_yaml.hpp is not "
                      "there yet); run `brace envelope` without a model for the built-in aircraft");
   const sbw::SbwConfiguration config = sbw::SbwConfiguration::seed_reference();
-  study::FlutterEnvelopeOptions o;
+  sbw::FlutterEnvelopeOptions o;
   for (double ft : a.altitudes_ft) o.altitudes.push_back(ft * sbw::kFoot);
   o.fuel_masses = a.fuel_masses;
   o.rules.dive_mach_rule = a.dive_mach_rule == "ratio" ? study::DiveMachRule::kRatio : study::DiveMachRule::kMargin;
@@ -50,7 +50,7 @@ int run_envelope(const Args& a) {
   o.reference.aic_cache = std::make_shared<aero::AicCache>();
   std::function<void(const std::string&)> progress;
   if (!a.quiet) progress = [](const std::string& s) { std::cerr << "brace envelope: " << s << "\n" << std::flush; };
-  const study::FlutterEnvelopeResult r = study::run_flutter_envelope(config, o, progress);
+  const sbw::FlutterEnvelopeResult r = sbw::run_flutter_envelope(config, o, progress);
   std::cout << r.report();
 
   io::EnvelopeFiles files = io::envelope_files(r, o);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "brace/study/envelope.hpp"
-#include "brace/study/parameters.hpp"
+#include "brace/sbw/flutter_envelope.hpp"
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/response_surface.hpp"
 #include "brace/study/results.hpp"
 #include "brace/study/runner.hpp"
@@ -19,6 +19,29 @@ namespace brace::python {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// A Study's model as a strut-braced wing (a new default one when none is set): Python's Study
+// keeps its base / options / resize_skins fields on top of the model interface.
+std::shared_ptr<sbw::StudyModel> sbw_model_of(const study::Study& st) {
+  if (!st.model) return std::make_shared<sbw::StudyModel>();
+  auto m = std::dynamic_pointer_cast<const sbw::StudyModel>(st.model);
+  if (!m) throw ArgumentError("Study.model is not a strut-braced wing model");
+  return std::make_shared<sbw::StudyModel>(*m);
+}
+template <class F>
+auto model_field(F field) {
+  return std::make_pair([field](const study::Study& st) { return (*sbw_model_of(st)).*field; },
+                        [field](study::Study& st, const std::decay_t<decltype(sbw::StudyModel{}.*field)>& v) {
+                          auto m = sbw_model_of(st);
+                          (*m).*field = v;
+                          st.model = m;
+                        });
+}
+// The study as the runner needs it: with the default strut-braced wing when no model is set.
+study::Study with_model(study::Study st) {
+  if (!st.model) st.model = std::make_shared<sbw::StudyModel>();
+  return st;
+}
 
 double or_nan(const std::optional<double>& v) { return v ? *v : kNan; }
 
@@ -68,7 +91,7 @@ py::object study_result_to_py(const study::StudyResult& r) {
   return make("StudyResult", d);
 }
 
-py::object envelope_to_py(const study::FlutterEnvelopeResult& r) {
+py::object envelope_to_py(const sbw::FlutterEnvelopeResult& r) {
   py::list curves;
   for (const auto& c : r.curves) {
     const auto n = static_cast<Eigen::Index>(c.points.size());
@@ -76,7 +99,7 @@ py::object envelope_to_py(const study::FlutterEnvelopeResult& r) {
     std::vector<std::string> status, message;
     std::vector<bool> valid;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const study::EnvelopePoint& p = c.points[static_cast<std::size_t>(i)];
+      const sbw::EnvelopePoint& p = c.points[static_cast<std::size_t>(i)];
       h[i] = p.altitude, tas[i] = or_nan(p.flutter_tas), eas[i] = or_nan(p.flutter_eas);
       f[i] = or_nan(p.flutter_frequency), req[i] = p.required_eas, margin[i] = or_nan(p.margin);
       mach[i] = or_nan(p.flutter_mach), div[i] = or_nan(p.divergence_tas);
@@ -85,7 +108,7 @@ py::object envelope_to_py(const study::FlutterEnvelopeResult& r) {
       valid.push_back(p.aero_valid);
     }
     py::dict d;
-    d["kind"] = study::to_string(c.kind), d["label"] = c.label, d["fuel_mass"] = c.fuel_mass;
+    d["kind"] = sbw::to_string(c.kind), d["label"] = c.label, d["fuel_mass"] = c.fuel_mass;
     d["requirement"] = c.requirement;
     d["altitude"] = h, d["flutter_tas"] = tas, d["flutter_eas"] = eas, d["flutter_frequency"] = f;
     d["flutter_mach"] = mach, d["divergence_tas"] = div, d["required_eas"] = req, d["margin"] = margin;
@@ -119,7 +142,7 @@ void bind_study(py::module_& m) {
       "known_parameters",
       [] {
         py::list l;
-        for (const auto& p : study::known_parameters()) {
+        for (const auto& p : sbw::study_parameters()) {
           py::dict d;
           d["name"] = p.name, d["unit"] = p.unit, d["description"] = p.description;
           d["kind"] = p.kind == study::ParameterKind::kReal      ? "real"
@@ -129,12 +152,12 @@ void bind_study(py::module_& m) {
         }
         return l;
       },
-      "The study parameters addressed by name (study/parameters.hpp), with units.");
+      "The strut-braced wing's study parameters addressed by name (sbw/study_model.hpp), with units.");
   s.def(
       "apply_parameters",
       [](const sbw::SbwConfiguration& c, const sbw::ReferenceOptions& o, const std::map<std::string, double>& values) {
-        study::PointSettings p{c, o};
-        for (const auto& [k, v] : values) study::set_parameter(p, k, v);
+        sbw::PointSettings p{c, o};
+        for (const auto& [k, v] : values) sbw::set_parameter(p, k, v);
         return py::make_tuple(p.config, p.options);
       },
       py::arg("configuration"), py::arg("options"), py::arg("values"),
@@ -163,15 +186,18 @@ void bind_study(py::module_& m) {
   using study::Study;
   Options<Study>(s, "Study", "A design study (study::Study): base SBW, options, sample, outputs, V_ref.")
       .rw("name", &Study::name)
-      .rw("base", &Study::base)
-      .rw("options", &Study::options)
+      .prop("base", model_field(&sbw::StudyModel::base).first, model_field(&sbw::StudyModel::base).second,
+            "the base strut-braced wing (sbw::StudyModel::base)")
+      .prop("options", model_field(&sbw::StudyModel::options).first, model_field(&sbw::StudyModel::options).second,
+            "reference-analysis options (sbw::StudyModel::options)")
       .rw("sample", &Study::sample)
       .rw("outputs", &Study::outputs, "output names (study.hpp); empty: the defaults")
       .rw("reference_speed", &Study::reference_speed, "V_ref [m/s] of the flutter ratios")
       .rw("reference_from_base", &Study::reference_from_base)
-      .rw("resize_skins", &Study::resize_skins)
+      .prop("resize_skins", model_field(&sbw::StudyModel::resize_skins).first,
+            model_field(&sbw::StudyModel::resize_skins).second, "re-size the skins at every point")
       .done()
-      .def("validate", &Study::validate);
+      .def("validate", [](const Study& st) { with_model(st).validate(); });
 
   s.def(
       "run_study",
@@ -189,7 +215,7 @@ void bind_study(py::module_& m) {
         study::StudyResult r;
         {
           py::gil_scoped_release release;
-          r = study::run_study(st, o);
+          r = study::run_study(with_model(st), o);
         }
         return study_result_to_py(r);
       },
@@ -239,7 +265,7 @@ void bind_study(py::module_& m) {
         std::vector<study::Derivative> d;
         {
           py::gil_scoped_release release;
-          d = study::study_sensitivities(st, x, {}, o);
+          d = study::study_sensitivities(with_model(st), x, {}, o);
         }
         py::list l;
         for (const auto& v : d) {
@@ -259,18 +285,18 @@ void bind_study(py::module_& m) {
       [](const sbw::SbwConfiguration& c, const std::vector<double>& altitudes, const std::vector<double>& fuel_masses,
          const std::vector<std::string>& cases, double eas_min, double eas_max, double eas_step,
          const std::optional<sbw::ReferenceOptions>& reference, const py::object& progress) {
-        study::FlutterEnvelopeOptions o;
+        sbw::FlutterEnvelopeOptions o;
         o.altitudes = altitudes;
         o.fuel_masses = fuel_masses;
         if (!cases.empty()) {
           o.cases.clear();
           for (const auto& k : cases) {
             if (k == "with P Kg")
-              o.cases.push_back(study::EnvelopeCase::kWithPreload);
+              o.cases.push_back(sbw::EnvelopeCase::kWithPreload);
             else if (k == "without P Kg")
-              o.cases.push_back(study::EnvelopeCase::kWithoutPreload);
+              o.cases.push_back(sbw::EnvelopeCase::kWithoutPreload);
             else if (k == "cantilever")
-              o.cases.push_back(study::EnvelopeCase::kCantilever);
+              o.cases.push_back(sbw::EnvelopeCase::kCantilever);
             else
               throw ArgumentError("run_flutter_envelope: case '" + k +
                                   "' is not one of 'with P Kg', 'without P Kg', 'cantilever'");
@@ -279,10 +305,10 @@ void bind_study(py::module_& m) {
         o.eas_min = eas_min, o.eas_max = eas_max, o.eas_step = eas_step;
         if (reference) o.reference = *reference;
         const auto cb = line_callback(progress);
-        study::FlutterEnvelopeResult r;
+        sbw::FlutterEnvelopeResult r;
         {
           py::gil_scoped_release release;
-          r = study::run_flutter_envelope(c, o, cb);
+          r = sbw::run_flutter_envelope(c, o, cb);
         }
         return envelope_to_py(r);
       },

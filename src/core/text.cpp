@@ -1,6 +1,7 @@
 #include "brace/core/text.hpp"
 
 #include <cctype>
+#include <cstdarg>
 #include <cstdio>
 
 namespace brace {
@@ -9,6 +10,22 @@ std::string format_g(double v, int significant_digits) {
   char buf[64];
   const int n = std::snprintf(buf, sizeof buf, "%.*g", significant_digits, v);
   return std::string(buf, n > 0 && n < static_cast<int>(sizeof buf) ? static_cast<std::size_t>(n) : 0);
+}
+
+std::string format_printf(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  va_list again;
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::string out;
+  if (n > 0) {
+    out.resize(static_cast<std::size_t>(n));
+    std::vsnprintf(out.data(), out.size() + 1, format, again);
+  }
+  va_end(again);
+  return out;
 }
 
 std::string_view trim(std::string_view s) noexcept {

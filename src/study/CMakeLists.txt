@@ -1,8 +1,8 @@
-# Design studies (issue "design studies"): parameters addressed by name, samples, the point
-# runner (threads; MPI ranks when built with MPI), response surfaces, sensitivities, the
-# FAR 25.629 flight envelope. Sources join the list as they land.
+# Design studies (issue "design studies"): the parameterised-model interface (no aircraft here:
+# the strut-braced wing registers itself from sbw), samples, the point runner (threads; MPI ranks
+# when built with MPI), response surfaces, sensitivities, the FAR 25.335 / 25.629 envelope. Sources join the list as they land.
 set(_study_sources "")
-foreach(f parameters.cpp sampling.cpp study.cpp runner.cpp results.cpp response_surface.cpp sensitivity.cpp envelope.cpp)
+foreach(f model.cpp sampling.cpp study.cpp runner.cpp results.cpp response_surface.cpp sensitivity.cpp envelope.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND _study_sources ${f})
   endif()
@@ -10,7 +10,7 @@ endforeach()
 if(_study_sources)
   brace_add_module(study
     SOURCES ${_study_sources}
-    DEPENDS core geometry section structure aero aeroelastic sbw
+    DEPENDS core geometry section structure aero aeroelastic
     PUBLIC_LIBS Eigen3::Eigen OpenMP::OpenMP_CXX)
   # Points across MPI ranks (mpirun -n N brace study FILE): optional, OpenMPI from Debian.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi_runner.cpp)

@@ -56,17 +56,16 @@ StudyResult run_study_mpi(const Study& study, const RunnerOptions& options, cons
   }
   study.validate();
   const auto t_start = Clock::now();
-  const Analysis analysis = options.analysis ? options.analysis : default_analysis();
   // share_aic_cache false: a fresh cache per point, nothing reused between points (runner.hpp).
   const bool share = options.share_aic_cache;
   const std::shared_ptr<aero::AicCache> cache = !share              ? nullptr
-                                               : options.aic_cache ? options.aic_cache
-                                                                   : std::make_shared<aero::AicCache>();
+                                                : options.aic_cache ? options.aic_cache
+                                                                    : std::make_shared<aero::AicCache>();
   const long hits0 = share ? cache->hits() : 0, misses0 = share ? cache->misses() : 0;
   long own_hits = 0, own_misses = 0;  // without sharing: this rank's points' own counts
   // Evaluates a point on this rank (the only place points are computed).
   const auto evaluate = [&](int index, const std::vector<double>& x, std::optional<double> v) {
-    PointResult p = evaluate_point(study, index, x, v, analysis, share ? cache : std::make_shared<aero::AicCache>());
+    PointResult p = evaluate_point(study, index, x, v, share ? cache : std::make_shared<aero::AicCache>());
     own_hits += p.aic_hits;
     own_misses += p.aic_misses;
     return p;

@@ -52,12 +52,6 @@ bool launched_under_mpi() {
   return false;
 }
 
-std::vector<std::string> resolved_outputs(const Study& study) {
-  return study.outputs.empty()
-             ? default_outputs(study.reference_speed || study.reference_from_base, study.options.cantilever)
-             : study.outputs;
-}
-
 namespace detail {
 
 std::vector<PointResult> check_completed(const Study& study, const std::vector<PointResult>& completed) {
@@ -119,12 +113,11 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
   // share_aic_cache false: a fresh cache per point (point_cache), nothing reused between points.
   const bool share = options.share_aic_cache;
   const std::shared_ptr<aero::AicCache> cache = !share              ? nullptr
-                                               : options.aic_cache ? options.aic_cache
-                                                                   : std::make_shared<aero::AicCache>();
+                                                : options.aic_cache ? options.aic_cache
+                                                                    : std::make_shared<aero::AicCache>();
   const long hits0 = share ? cache->hits() : 0, misses0 = share ? cache->misses() : 0;
   const auto point_cache = [&] { return share ? cache : std::make_shared<aero::AicCache>(); };
   long own_hits = 0, own_misses = 0;  // without sharing: the sum of the points' own counts
-  const Analysis analysis = options.analysis ? options.analysis : default_analysis();
   const int threads = std::max(1, options.threads > 0 ? options.threads : omp_get_max_threads());
 
   std::vector<PointResult> finished;
@@ -187,7 +180,7 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
     if (study.reference_from_base && !study.reference_speed && !reference &&
         !(options.max_new_points && *options.max_new_points <= 0)) {
       omp_set_num_threads(1);
-      PointResult p = evaluate_point(study, -1, {}, std::nullopt, analysis, point_cache());
+      PointResult p = evaluate_point(study, -1, {}, std::nullopt, point_cache());
       reference = p;
       std::lock_guard<std::mutex> g(lock);
       record(std::move(p));
@@ -208,7 +201,7 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
         if (k >= todo.size()) break;
         const int i = todo[k];
         PointResult p =
-            evaluate_point(study, i, study.sample.points[static_cast<std::size_t>(i)], v_ref, analysis, point_cache());
+            evaluate_point(study, i, study.sample.points[static_cast<std::size_t>(i)], v_ref, point_cache());
         std::lock_guard<std::mutex> g(lock);
         record(std::move(p));
       }

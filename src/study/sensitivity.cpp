@@ -101,17 +101,16 @@ std::vector<Derivative> study_sensitivities(const Study& study, std::optional<st
   if (x) {
     x0 = *x;
   } else {
-    const PointSettings base{study.base, study.options};
     for (const auto& n : study.sample.names) {
-      const auto v = get_parameter(base, n);
+      const auto v = study.the_model().base_value(n);
       if (!v)
         throw ArgumentError("sensitivities: parameter '" + n +
-                            "' has no base value (derived by the generator): give the point");
+                            "' has no base value (derived by the model): give the point");
       x0.push_back(*v);
     }
   }
   for (const auto& n : study.sample.names)
-    if (parameter_info(n).kind != ParameterKind::kReal)
+    if (find_parameter(study.the_model().parameters(), n).kind != ParameterKind::kReal)
       throw ArgumentError("sensitivities: parameter '" + n + "' is not continuous");
   Study s = study;
   s.sample = list_sample(study.sample.names, stencil(x0, fd));

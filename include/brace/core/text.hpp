@@ -11,6 +11,8 @@ namespace brace {
 /// `v` with `significant_digits` significant digits in the shortest of fixed and scientific
 /// notation, as printf's "%.*g" (and as an ostream with that precision): 1e+06, 0.25, 3.14159.
 [[nodiscard]] std::string format_g(double v, int significant_digits = 10);
+/// printf into a std::string, any length (for modules that do not link fmt).
+[[nodiscard, gnu::format(printf, 1, 2)]] std::string format_printf(const char* format, ...);
 
 /// `s` without leading and trailing white space (space, tab, CR, LF, FF, VT).
 [[nodiscard]] std::string_view trim(std::string_view s) noexcept;

@@ -51,7 +51,6 @@ struct RunnerOptions {
   /// max_new_points does.
   std::function<bool(const PointResult&)> on_point;
   std::function<void(const Progress&)> progress;
-  Analysis analysis;                         ///< empty: default_analysis()
   std::shared_ptr<aero::AicCache> aic_cache;  ///< empty: a new cache for the run
   /// false: no reuse between points (to measure what reuse saves): every point gets its own
   /// fresh aero::AicCache (aic_cache is then unused); the cases of one point (with / without
@@ -75,9 +74,6 @@ struct StudyResult {
   double point_seconds = 0.0;                ///< sum of the computed points' wall times
   [[nodiscard]] std::string report() const;  ///< a few lines: counts, reuse, time per point
 };
-
-/// The output names the study records (Study::outputs, or default_outputs()).
-[[nodiscard]] std::vector<std::string> resolved_outputs(const Study& study);
 
 /// Validates the study (Study::validate) and runs it. Throws ArgumentError for an invalid study
 /// or a `completed` point that does not belong to it (index out of range, other parameter

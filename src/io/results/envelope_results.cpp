@@ -26,7 +26,7 @@ nlohmann::json optional_json(const std::optional<double>& v, double scale = 1.0)
   return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
 }
 
-nlohmann::json point_json(const study::EnvelopePoint& p) {
+nlohmann::json point_json(const sbw::EnvelopePoint& p) {
   return {{"altitude_m", p.altitude},
           {"altitude_ft", p.altitude / sbw::kFoot},
           {"density_kg_m3", p.density},
@@ -54,7 +54,7 @@ nlohmann::json point_json(const study::EnvelopePoint& p) {
 
 }  // namespace
 
-EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r, const study::FlutterEnvelopeOptions& o) {
+EnvelopeFiles envelope_files(const sbw::FlutterEnvelopeResult& r, const sbw::FlutterEnvelopeOptions& o) {
   // A dense boundary for the plots (every 500 ft from sea level to the top altitude).
   const study::FlightEnvelope env(r.speeds, r.rules);
   const double top = r.required.empty() ? 45000.0 * sbw::kFoot : r.required.back().altitude;
@@ -133,7 +133,7 @@ EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r, const study:
       pts.push_back(point_json(p));
       const double nan = std::numeric_limits<double>::quiet_NaN();
       csv.add_row({c.label,
-                   study::to_string(c.kind),
+                   sbw::to_string(c.kind),
                    c.fuel_mass,
                    c.requirement,
                    p.altitude,
@@ -156,7 +156,7 @@ EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r, const study:
                    p.note});
     }
     curves.push_back({{"label", c.label},
-                      {"case", study::to_string(c.kind)},
+                      {"case", sbw::to_string(c.kind)},
                       {"fuel_mass_kg", c.fuel_mass},
                       {"requirement", c.requirement},
                       {"min_margin", optional_json(c.min_margin)},

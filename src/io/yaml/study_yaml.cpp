@@ -3,7 +3,7 @@
 
 #include "brace/core/error.hpp"
 #include "brace/io/yaml/sbw_yaml.hpp"
-#include "brace/study/parameters.hpp"
+#include "brace/sbw/study_model.hpp"
 
 namespace brace::io {
 
@@ -105,6 +105,10 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
                   errors);
   StudyInput in;
   study::Study& s = in.study;
+  // The study file describes a strut-braced wing study: the model the study varies.
+  auto model = std::make_shared<sbw::StudyModel>();
+  auto& base = model->base;
+  auto& options = model->options;
   errors.capture([&] {
     if (auto v = root.find("brace_study"))
       if (v->as<int>() != 1) throw v->error("study format version " + v->as<std::string>() + " is not known (1)");
@@ -114,7 +118,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
   if (auto b = root.find("base")) {
     if (b->is_map()) {
       in.base_source = "inline";
-      s.base = read_sbw_configuration(*b, errors);
+      base = read_sbw_configuration(*b, errors);
     } else {
       errors.capture([&] {
         const auto text = b->as<std::string>();
@@ -123,38 +127,38 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
           if (p.is_relative()) p = base_dir / p;
           in.base_source = p.string();
           in.files.push_back(p);
-          s.base = read_sbw_yaml_file(p);
+          base = read_sbw_yaml_file(p);
         }
       });
     }
   }
   // analyses
-  s.options.cantilever = false;
-  s.options.k_method = false;
+  options.cantilever = false;
+  options.k_method = false;
   errors.capture([&] {
     auto a = root.find("analyses");
     if (!a) return;
-    s.options.run_trim = s.options.run_buckling = s.options.run_flutter = false;
+    options.run_trim = options.run_buckling = options.run_flutter = false;
     for (const auto& e : a->elements()) {
       const auto w = e.as<std::string>();
       if (w == "trim")
-        s.options.run_trim = true;
+        options.run_trim = true;
       else if (w == "buckling")
-        s.options.run_buckling = true;
+        options.run_buckling = true;
       else if (w == "flutter")
-        s.options.run_flutter = true;
+        options.run_flutter = true;
       else if (w == "modes") {
         // modes are always computed
       } else if (w == "cantilever")
-        s.options.cantilever = true;
+        options.cantilever = true;
       else if (w == "k_method")
-        s.options.k_method = true;
+        options.k_method = true;
       else
         errors.add(e.error("unknown analysis '" + w + "' (trim, buckling, modes, flutter, cantilever, k_method)"));
     }
   });
-  if (auto o = root.find("options")) read_options(*o, s.options, errors);
-  errors.capture([&] { s.resize_skins = root.optional<bool>("resize_skins", false); });
+  if (auto o = root.find("options")) read_options(*o, options, errors);
+  errors.capture([&] { model->resize_skins = root.optional<bool>("resize_skins", false); });
   // reference
   if (auto r = root.find("reference")) {
     errors.capture([&] {
@@ -184,7 +188,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
     if (p.is_sequence()) {
       for (const auto& e : p.elements()) {
         names.push_back(e.as<std::string>());
-        located(e, errors, [&] { (void)study::parameter_info(names.back()); });
+        located(e, errors, [&] { (void)study::find_parameter(model->parameters(), names.back()); });
       }
       return;
     }
@@ -195,7 +199,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
       bool known = true;
       located(v, errors, [&] {
         try {
-          d = dimension_of(study::parameter_info(name).unit);
+          d = dimension_of(study::find_parameter(model->parameters(), name).unit);
         } catch (...) {
           known = false;
           throw;
@@ -232,7 +236,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
             throw e.error("a point needs " + std::to_string(names.size()) + " values, got " + std::to_string(x.size()));
           std::vector<double> pt;
           for (std::size_t j = 0; j < x.size(); ++j)
-            pt.push_back(x[j].as_quantity(dimension_of(study::parameter_info(names[j]).unit)));
+            pt.push_back(x[j].as_quantity(dimension_of(study::find_parameter(model->parameters(), names[j]).unit)));
           pts.push_back(pt);
         }
         s.sample = study::list_sample(names, pts);
@@ -248,7 +252,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
     for (const auto& e : o->elements()) {
       errors.capture([&] {
         const auto n = e.as<std::string>();
-        located(e, errors, [&] { study::check_output_name(n); });
+        located(e, errors, [&] { model->check_output(n); });
         s.outputs.push_back(n);
       });
     }
@@ -272,7 +276,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
     errors.capture([&] {
       SensitivityRequest q;
       q.outputs = z->required<std::vector<std::string>>("outputs");
-      for (const auto& n : q.outputs) located(*z, errors, [&] { study::check_output_name(n); });
+      for (const auto& n : q.outputs) located(*z, errors, [&] { model->check_output(n); });
       if (auto h = z->find("relative_steps")) {
         const auto v = h->as<std::vector<double>>();
         if (v.size() != 2 || !(v[0] > v[1] && v[1] > 0.0))
@@ -286,6 +290,8 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
   }
   errors.capture([&] { in.plots = root.optional<bool>("plots", true); });
   errors.capture([&] { in.threads = root.optional<int>("threads", 0); });
+  s.model = model;
+  in.sbw_model = model;
   if (errors.empty()) located(root, errors, [&] { s.validate(); });
   errors.throw_if_any();
   return in;

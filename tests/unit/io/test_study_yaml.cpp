@@ -33,18 +33,20 @@ plots: false
 )",
                                              "grid.yaml");
   const auto& s = in.study;
+  ASSERT_TRUE(in.sbw_model && s.model == in.sbw_model);
+  const auto& m = *in.sbw_model;
   EXPECT_EQ(in.base_source, "inline");
-  EXPECT_EQ(s.base.junction_eta, 0.65);
+  EXPECT_EQ(m.base.junction_eta, 0.65);
   ASSERT_EQ(s.sample.size(), 6u);
   EXPECT_NEAR(s.sample.points[2][0], 0.6096, 1e-15);  // 2 ft, then compressive 0
   EXPECT_EQ(s.sample.points[3][1], 1.0);
   EXPECT_NEAR(*s.reference_speed, 902 * 0.3048, 1e-12);
-  EXPECT_TRUE(s.options.cantilever);
-  EXPECT_FALSE(s.options.k_method);
-  EXPECT_EQ(*s.options.mach, 0.6);
-  EXPECT_EQ(s.options.velocities.size(), 41u);
-  EXPECT_EQ(s.options.generator.wing_elements_inboard, 10);
-  EXPECT_EQ(s.options.generator.formulation, structure::BeamFormulation::kHermite);
+  EXPECT_TRUE(m.options.cantilever);
+  EXPECT_FALSE(m.options.k_method);
+  EXPECT_EQ(*m.options.mach, 0.6);
+  EXPECT_EQ(m.options.velocities.size(), 41u);
+  EXPECT_EQ(m.options.generator.wing_elements_inboard, 10);
+  EXPECT_EQ(m.options.generator.formulation, structure::BeamFormulation::kHermite);
   EXPECT_FALSE(in.plots);
   EXPECT_EQ(s.response_surfaces.size(), 1u);
 }
@@ -61,7 +63,7 @@ TEST(StudyYaml, ListAndLatinHypercubeAndBaseFile) {
       "20000 "
       "ft]]}\n",
       "list.yaml", dir);
-  EXPECT_EQ(l.study.base.offset_length, 1.5);
+  EXPECT_EQ(l.sbw_model->base.offset_length, 1.5);
   ASSERT_EQ(l.study.sample.size(), 2u);
   EXPECT_NEAR(l.study.sample.points[1][1], 6096.0, 1e-9);
   EXPECT_EQ(l.files.size(), 1u);

@@ -1,4 +1,4 @@
-foreach(name configuration generator detailed_box reference_analysis keldysh buckling_study detailed_preload)
+foreach(name configuration generator detailed_box reference_analysis keldysh buckling_study detailed_preload study_model flutter_envelope)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp AND TARGET brace_sbw)
     if(name STREQUAL "detailed_box" OR name STREQUAL "detailed_preload")
       # the NASTRAN round trip of the detailed model needs the io module (tests may use it)

@@ -3,8 +3,9 @@
 // typed here from the standard, not taken from our atmosphere header), the identity
 // V_E = M sqrt(gamma p / rho0), and the rules of 14 CFR 25.335(b) and 25.629(b). Published table
 // values where a boundary reduces to one: a0 = 340.294 m/s (US SA 1976 Table III, sea level) and
-// a = 295.07 m/s above the tropopause (Table III, 216.65 K). A small flutter boundary checks the
-// matched-point logic (consistency of Mach and density) and the transonic flag.
+// a = 295.07 m/s above the tropopause (Table III, 216.65 K). The design point is the seed's
+// aircraft (M_C 0.85 at 39,000 ft, Table 2.1) given as numbers: the regulations know no aircraft
+// (the strut-braced wing's flutter boundary is tested in tests/unit/sbw/test_flutter_envelope.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,8 +18,10 @@
 namespace {
 
 using namespace brace::study;
-using brace::sbw::kFoot;
-using brace::sbw::SbwConfiguration;
+constexpr double kFoot = 0.3048;  // international foot [m] (exact)
+// The seed's design cruise point (Table 2.1): M_C 0.85 at 39,000 ft.
+constexpr double kCruiseMach = 0.85;
+const double kCruiseAltitude = 39000.0 * kFoot;
 
 // US SA 1976 constants (Table 1 / Eqs 18, 33a, 33b of NASA-TM-X-74335).
 constexpr double kG0 = 9.80665, kR = 287.05287, kGamma = 1.4, kR0 = 6356766.0;
@@ -64,10 +67,7 @@ TEST(Envelope, EquivalentAirspeedOfMachAgainstTheStandardTable) {
 }
 
 TEST(Envelope, ReferenceAircraftDesignSpeedsAndCorners) {
-  const SbwConfiguration c = SbwConfiguration::seed_reference();
-  ASSERT_DOUBLE_EQ(c.cruise_mach, 0.85);
-  ASSERT_NEAR(c.cruise_altitude, 39000.0 * kFoot, 1e-9);
-  const DesignSpeeds s = DesignSpeeds::from_aircraft(c);
+  const DesignSpeeds s = DesignSpeeds::from_cruise(kCruiseMach, kCruiseAltitude);
   // Hand: Z = 11887.2 m, H = 11865.01 m', p = 19745.9 Pa; V_C = 0.85 sqrt(1.4 p / rho0).
   const double zc = 39000.0 * kFoot, pc = hand_pressure(zc);
   const double vc = 0.85 * std::sqrt(kGamma * pc / kRho0);
@@ -103,7 +103,7 @@ TEST(Envelope, ReferenceAircraftDesignSpeedsAndCorners) {
 }
 
 TEST(Envelope, BoundariesAtAltitude) {
-  const DesignSpeeds s = DesignSpeeds::from_aircraft(SbwConfiguration::seed_reference());
+  const DesignSpeeds s = DesignSpeeds::from_cruise(kCruiseMach, kCruiseAltitude);
   const FlightEnvelope env(s);
   // Sea level: 1.15 V_D in EAS = TAS (sigma = 1); failure (b)(2) = max(V_D, 1.15 V_C) = V_D.
   const RequiredSpeeds r0 = env.at(0.0);
@@ -160,28 +160,12 @@ TEST(Envelope, SeedRatioRuleKeepsTheCornerAndIsNotCapped) {
   // 25.629(b)(1) may not be used and the enlarged envelope reaches 1.15 M_D = 1.221875.
   EnvelopeRules rules;
   rules.dive_mach_rule = DiveMachRule::kRatio;
-  const SbwConfiguration c = SbwConfiguration::seed_reference();
-  const FlightEnvelope env(DesignSpeeds::from_aircraft(c, rules), rules);
+  const FlightEnvelope env(DesignSpeeds::from_cruise(kCruiseMach, kCruiseAltitude, rules), rules);
   EXPECT_NEAR(env.speeds().dive_mach, 1.0625, 1e-15);
   EXPECT_FALSE(env.corners().nominal_capped);
   EXPECT_NEAR(env.corners().nominal_mach, 1.221875, 1e-12);
-  EXPECT_NEAR(*env.corners().dive, c.cruise_altitude, 1e-6);
-  EXPECT_NEAR(*env.corners().nominal, c.cruise_altitude, 1e-6);
-}
-
-TEST(Envelope, FullFuelMassOfTheReferenceWing) {
-  // Hand: midpoint rule over the Table 2.1 planform (108.44 ft half span, chords 32.31 / 6.77 ft,
-  // t/c 0.1375 / 0.0644, spars 15 % / 65 %), tank from y = 0 to 0.85 b/2, x 0.85 x 804 kg/m^3.
-  const double b = 108.44 * kFoot, cr = 32.31 * kFoot, ct = 6.77 * kFoot, yf = 0.85 * b;
-  double v = 0.0;
-  const int n = 20000;
-  for (int i = 0; i < n; ++i) {
-    const double y = (i + 0.5) * yf / n, ch = cr + (ct - cr) * y / b, tc = 0.1375 + (0.0644 - 0.1375) * y / b;
-    v += 0.5 * ch * ch * tc * yf / n;
-  }
-  const double m = full_fuel_mass(SbwConfiguration::seed_reference());
-  std::printf("full fuel: %.10g kg (hand %.10g kg, tank %.8g m^3)\n", m, 0.85 * 804.0 * v, v);
-  EXPECT_NEAR(m, 0.85 * 804.0 * v, 1e-7 * m);  // midpoint error ~ (yf/n)^2: 1e-9 relative
+  EXPECT_NEAR(*env.corners().dive, kCruiseAltitude, 1e-6);
+  EXPECT_NEAR(*env.corners().nominal, kCruiseAltitude, 1e-6);
 }
 
 TEST(Envelope, ArgumentErrorsNameTheValue) {
@@ -198,52 +182,6 @@ TEST(Envelope, ArgumentErrorsNameTheValue) {
   EXPECT_FALSE(crossover_altitude(1000.0, 0.1).has_value());  // p far above sea level
   DesignSpeeds s{100.0, 0.8, 90.0, 0.9};
   EXPECT_THROW(FlightEnvelope{s}, brace::ArgumentError);  // V_D < V_C
-  FlutterEnvelopeOptions o;
-  o.altitudes = {1000.0, 0.0};
-  EXPECT_THROW(o.validate(), brace::ArgumentError);
-}
-
-TEST(Envelope, MatchedFlutterPointsAreConsistentAndFlagged) {
-  // Coarse model, two altitudes, zero fuel, with P Kg only: the Mach of Q(k) is V_f / a to the
-  // quantum where V_f / a is below the limit, the limit (and a flag) where above.
-  FlutterEnvelopeOptions o;
-  o.altitudes = {0.0, 35000.0 * kFoot};
-  o.fuel_masses = {0.0};
-  o.cases = {EnvelopeCase::kWithPreload};
-  auto& g = o.reference.generator;
-  g.wing_elements_inboard = 12;
-  g.wing_elements_outboard = 6;
-  g.strut_elements = 6;
-  g.wing_chordwise_boxes = 4;
-  g.wing_spanwise_boxes_inboard = 10;
-  g.wing_spanwise_boxes_outboard = 6;
-  g.strut_chordwise_boxes = 2;
-  g.strut_spanwise_boxes = 6;
-  const FlutterEnvelopeResult r = run_flutter_envelope(SbwConfiguration::seed_reference(), o,
-                                                       [](const std::string& s) { std::printf("  %s\n", s.c_str()); });
-  std::printf("%s", r.report().c_str());
-  ASSERT_EQ(r.curves.size(), 1u);
-  ASSERT_EQ(r.curves[0].points.size(), 2u);
-  for (const EnvelopePoint& p : r.curves[0].points) {
-    ASSERT_TRUE(p.flutter_tas.has_value()) << p.message;
-    EXPECT_NEAR(*p.flutter_eas, *p.flutter_tas * std::sqrt(p.density / kRho0), 1e-9 * *p.flutter_tas);
-    EXPECT_NEAR(*p.flutter_mach, *p.flutter_tas / p.speed_of_sound, 1e-12);
-    ASSERT_TRUE(p.margin.has_value());
-    EXPECT_NEAR(*p.margin, *p.flutter_eas / p.required_eas - 1.0, 1e-12);
-    EXPECT_TRUE(p.mach_converged) << p.note;
-    if (*p.flutter_mach <= o.reference.mach_limit) {
-      EXPECT_TRUE(p.aero_valid);
-      // converged (envelope.hpp, EnvelopePoint::mach_converged): the fixed point to max(1.5 q, q/2 + 1e-3)
-      const double q = o.reference.mach_quantum;
-      EXPECT_LE(std::abs(p.dlm_mach - *p.flutter_mach), std::max(1.5 * q, 0.5 * q + 1e-3) + 1e-12);
-    } else {
-      EXPECT_FALSE(p.aero_valid);
-      EXPECT_DOUBLE_EQ(p.dlm_mach, o.reference.mach_limit);
-      EXPECT_NE(p.note.find("not valid"), std::string::npos);
-    }
-  }
-  ASSERT_TRUE(r.curves[0].min_margin.has_value());
-  EXPECT_GE(r.aic_hits + r.aic_misses, 2);
 }
 
 }  // namespace

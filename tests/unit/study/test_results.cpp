@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "brace/core/error.hpp"
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/results.hpp"
 
 namespace {
@@ -25,6 +26,8 @@ brace::sbw::ReferenceResult fake(const brace::sbw::SbwConfiguration& c, const br
 Study study() {
   Study s;
   s.name = "offset";
+  s.model = std::make_shared<brace::sbw::StudyModel>(brace::sbw::SbwConfiguration::seed_reference(),
+                                                     brace::sbw::ReferenceOptions{}, false, fake);
   s.sample = grid_sample({"strut.offset_length", "fuel.mass"}, {linspace(0.3, 2.0, 5), {0.0, 1000.0}});
   s.outputs = {"with_pkg.flutter_speed", "with_pkg.flutter_ratio", "without_pkg.flutter_speed"};
   s.reference_from_base = true;
@@ -57,7 +60,6 @@ TEST(Results, StoppedAndResumedStudyGivesTheSameTable) {
   const auto outputs = resolved_outputs(s);
 
   RunnerOptions o;
-  o.analysis = fake;
   o.threads = 2;
   const StudyResult full = run_study(s, o);
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/results.hpp"
 #include "brace/study/runner.hpp"
 #include "small_settings.hpp"
@@ -31,6 +32,8 @@ ReferenceResult fake(const brace::sbw::SbwConfiguration& c, const brace::sbw::Re
 Study fake_study() {
   Study s;
   s.name = "fake";
+  s.model = std::make_shared<brace::sbw::StudyModel>(brace::sbw::SbwConfiguration::seed_reference(),
+                                                     brace::sbw::ReferenceOptions{}, false, fake);
   s.sample = grid_sample({"strut.junction.span_fraction"}, {linspace(0.5, 0.8, 13)});
   s.outputs = {"with_pkg.flutter_speed", "with_pkg.flutter_ratio", "without_pkg.flutter_speed"};
   s.reference_from_base = true;
@@ -39,7 +42,6 @@ Study fake_study() {
 
 TEST(Runner, OneAndTwoThreadsGiveTheSameTableAndFailuresAreRecorded) {
   RunnerOptions o;
-  o.analysis = fake;
   o.threads = 1;
   const StudyResult r1 = run_study(fake_study(), o);
   o.threads = 2;
@@ -65,8 +67,9 @@ TEST(Runner, OneAndTwoThreadsGiveTheSameTableAndFailuresAreRecorded) {
 TEST(Runner, RealSmallStrutBracedWingIsBitIdenticalOnOneAndTwoThreadsAndReusesAics) {
   Study s;
   s.name = "fuel";
-  s.options = small_reference_options();
-  s.base.n_modes = 6;
+  auto base = brace::sbw::SbwConfiguration::seed_reference();
+  base.n_modes = 6;
+  s.model = std::make_shared<brace::sbw::StudyModel>(base, small_reference_options());
   // Fuel does not move the aerodynamic mesh: the AIC set is computed once and reused.
   s.sample = grid_sample({"fuel.mass"}, {{0.0, 4000.0}});
   s.outputs = {"with_pkg.flutter_speed", "without_pkg.flutter_speed", "with_pkg.f1", "trim.strut_force"};

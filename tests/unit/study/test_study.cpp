@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "brace/core/error.hpp"
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/study.hpp"
 
 namespace {
@@ -28,9 +29,16 @@ ReferenceResult fake(const brace::sbw::SbwConfiguration& c, const brace::sbw::Re
   return r;
 }
 
-Study junction_study() {
+std::shared_ptr<brace::sbw::StudyModel> model_with(const brace::sbw::StudyAnalysis& analysis, bool cantilever = false) {
+  brace::sbw::ReferenceOptions o;
+  o.cantilever = cantilever;
+  return std::make_shared<brace::sbw::StudyModel>(brace::sbw::SbwConfiguration::seed_reference(), o, false, analysis);
+}
+
+Study junction_study(const brace::sbw::StudyAnalysis& analysis = fake) {
   Study s;
   s.name = "junction";
+  s.model = model_with(analysis);
   s.sample = grid_sample({"strut.junction.span_fraction"}, {{0.5, 0.6, 0.7}});
   s.outputs = {
       "with_pkg.flutter_speed", "with_pkg.flutter_ratio", "without_pkg.flutter_mode", "with_pkg.f3", "with_pkg.f4",
@@ -42,7 +50,7 @@ Study junction_study() {
 TEST(Study, OutputsOfAPointAndTheRatio) {
   const Study s = junction_study();
   s.validate();
-  const PointResult p = evaluate_point(s, 1, {0.6}, 250.0, fake, nullptr);
+  const PointResult p = evaluate_point(s, 1, {0.6}, 250.0, nullptr);
   std::printf("point 1: status %s, reason: %s\n", std::string(to_string(p.status)).c_str(), p.reason.c_str());
   ASSERT_EQ(p.outputs.size(), 6u);
   EXPECT_DOUBLE_EQ(*p.outputs[0], 260.0);
@@ -57,12 +65,12 @@ TEST(Study, OutputsOfAPointAndTheRatio) {
 }
 
 TEST(Study, AFailingAnalysisIsRecordedWithItsReason) {
-  const Study s = junction_study();
-  const Analysis boom = [](const brace::sbw::SbwConfiguration&,
-                           const brace::sbw::ReferenceOptions&) -> ReferenceResult {
+  const brace::sbw::StudyAnalysis boom = [](const brace::sbw::SbwConfiguration&,
+                                            const brace::sbw::ReferenceOptions&) -> ReferenceResult {
     throw std::runtime_error("model generator: element 1007 not positive definite");
   };
-  const PointResult p = evaluate_point(s, 0, {0.5}, 250.0, boom, nullptr);
+  const Study s = junction_study(boom);
+  const PointResult p = evaluate_point(s, 0, {0.5}, 250.0, nullptr);
   EXPECT_EQ(p.status, PointStatus::kFailed);
   EXPECT_EQ(p.reason, "model generator: element 1007 not positive definite");
   EXPECT_EQ(p.outputs.size(), 6u);
@@ -93,9 +101,12 @@ TEST(Study, ValidationNamesTheProblem) {
   }
   s = junction_study();
   s.outputs = {"cantilever.flutter_speed"};
-  s.options.cantilever = false;
-  EXPECT_THROW(s.validate(), brace::ArgumentError);
-  EXPECT_NE(junction_study().signature(), s.signature());
+  EXPECT_THROW(s.validate(), brace::ArgumentError);  // the model's options have no cantilever analysis
+  s.model = model_with(fake, true);
+  EXPECT_NO_THROW(s.validate());
+  EXPECT_NE(junction_study().signature(), s.signature());  // the model's options are in it
+  s.model.reset();
+  EXPECT_THROW(s.validate(), brace::ArgumentError);  // no model
 }
 
 }  // namespace

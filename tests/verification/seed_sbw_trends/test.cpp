@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "brace/sbw/generator.hpp"
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/runner.hpp"
 #include "brace/study/sampling.hpp"
 #include "brace/study/study.hpp"
@@ -40,7 +41,7 @@ std::vector<Row> sweep(const std::string& name, const std::vector<std::string>& 
                        const std::vector<std::vector<double>>& values) {
   study::Study s;
   s.name = name;
-  s.options = coarse_options();
+  s.model = std::make_shared<sbw::StudyModel>(sbw::SbwConfiguration::seed_reference(), coarse_options());
   s.sample = study::grid_sample(names, values);
   s.outputs = {"with_pkg.flutter_speed", "without_pkg.flutter_speed", "with_pkg.flutter_mode",
                "without_pkg.flutter_mode"};

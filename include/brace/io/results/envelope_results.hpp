@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The 14 CFR 25.629 envelope and flutter boundary (study/envelope.hpp) as files: the JSON of
+/// The 14 CFR 25.629 envelope and flutter boundary (study/envelope.hpp, sbw/flutter_envelope.hpp) as files: the JSON of
 /// `brace envelope` (rules, design speeds, corners, the dense required boundary every 500 ft,
 /// the required speeds and the flutter points of every curve, the minimum margin, reuse and
 /// times; SI with knots and feet beside) and its CSV (one row per curve and altitude). Units as
@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brace/io/results/results.hpp"
-#include "brace/study/envelope.hpp"
+#include "brace/sbw/flutter_envelope.hpp"
 
 namespace brace::io {
 
@@ -20,7 +20,7 @@ struct EnvelopeFiles {
   nlohmann::json json;
   CsvWriter csv;
 };
-[[nodiscard]] EnvelopeFiles envelope_files(const study::FlutterEnvelopeResult& r,
-                                           const study::FlutterEnvelopeOptions& options);
+[[nodiscard]] EnvelopeFiles envelope_files(const sbw::FlutterEnvelopeResult& r,
+                                           const sbw::FlutterEnvelopeOptions& options);
 
 }  // namespace brace::io

@@ -7,11 +7,13 @@
 /// are InputErrors with file, line and key, all reported together.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "brace/sbw/study_model.hpp"
 #include "brace/study/sensitivity.hpp"
 #include "brace/study/study.hpp"
 
@@ -23,7 +25,9 @@ struct SensitivityRequest {
 };
 
 struct StudyInput {
-  study::Study study;
+  study::Study study;  ///< its model is `sbw_model`
+  /// The strut-braced wing the file describes (base, analyses, options, resize_skins).
+  std::shared_ptr<const sbw::StudyModel> sbw_model;
   std::string base_source = "seed_reference";  ///< "seed_reference", "inline" or the sbw file's path
   std::vector<std::filesystem::path> files;    ///< the study file and the base file (provenance)
   std::optional<SensitivityRequest> sensitivities;

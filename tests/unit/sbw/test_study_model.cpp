@@ -1,15 +1,16 @@
-// Study parameters addressed by name: every name sets the field it documents; unknown names
-// are errors with a suggestion; fuel.fraction against a closed-form prism volume.
+// The strut-braced wing's study parameters addressed by name (sbw/study_model.hpp): every name
+// sets the field it documents; unknown names are errors with a suggestion; fuel.fraction against
+// a closed-form prism volume.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "brace/core/error.hpp"
-#include "brace/study/parameters.hpp"
+#include "brace/sbw/study_model.hpp"
 
 namespace {
-using namespace brace::study;
+using namespace brace::sbw;
 
 PointSettings base() { return {brace::sbw::SbwConfiguration::seed_reference(), {}}; }
 
@@ -37,12 +38,12 @@ TEST(Parameters, EachNameSetsItsField) {
   EXPECT_FALSE(s.config.compressive_force);
   set_parameter(s, "n_modes", 8.0);
   EXPECT_EQ(s.config.n_modes, 8);
-  for (const auto& p : known_parameters()) {
+  for (const auto& p : study_parameters()) {
     EXPECT_FALSE(p.unit.empty()) << p.name;
     EXPECT_NO_THROW((void)get_parameter(s, p.name)) << p.name;
   }
   EXPECT_EQ(*get_parameter(s, "strut.offset_length"), 1.25);
-  std::printf("%zu known parameters\n", known_parameters().size());
+  std::printf("%zu known parameters\n", study_parameters().size());
 }
 
 TEST(Parameters, UnknownNameSuggestsTheNearest) {

@@ -1,0 +1,375 @@
+// The strut-braced wing as a study model: its parameters by name, its outputs (see study_model.hpp).
+#include "brace/sbw/study_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "brace/core/error.hpp"
+
+namespace brace::sbw {
+
+namespace {
+
+using Setter = std::function<void(PointSettings&, double)>;
+using Getter = std::function<std::optional<double>(const PointSettings&)>;
+
+struct Entry {
+  study::ParameterInfo info;
+  Setter set;
+  Getter get;
+};
+
+template <class F>
+Getter always(F f) {
+  return [f](const PointSettings& s) -> std::optional<double> { return f(s); };
+}
+
+std::vector<Entry> make_entries() {
+  using K = study::ParameterKind;
+  std::vector<Entry> e;
+  auto real = [&](std::string name, std::string unit, std::string what, double SbwConfiguration::*field) {
+    e.push_back({{std::move(name), std::move(unit), std::move(what), K::kReal},
+                 [field](PointSettings& s, double v) { s.config.*field = v; },
+                 [field](const PointSettings& s) -> std::optional<double> { return s.config.*field; }});
+  };
+  real("strut.junction.span_fraction", "1", "wing-strut junction y_j / (b/2) (junction_eta)",
+       &SbwConfiguration::junction_eta);
+  e.push_back({{"strut.junction.chord_position", "1",
+                "chord fraction of the wing-strut junction, streamwise chord (junction_chord_fraction; unset: on the "
+                "elastic axis)",
+                K::kReal},
+               [](PointSettings& s, double v) { s.config.junction_chord_fraction = v; },
+               [](const PointSettings& s) { return s.config.junction_chord_fraction; }});
+  real("strut.offset_length", "m", "vertical offset beam, wing axis to strut end (offset_length)",
+       &SbwConfiguration::offset_length);
+  real("strut.offset_stiffness_factor", "1", "multiplies EA, GJ, EI of the offset beam (offset_stiffness_factor)",
+       &SbwConfiguration::offset_stiffness_factor);
+  real("strut.chord", "m", "strut chord (strut_chord)", &SbwConfiguration::strut_chord);
+  real("strut.thickness_ratio", "1", "strut t/c (strut_thickness_ratio)", &SbwConfiguration::strut_thickness_ratio);
+  real("strut.skin_thickness", "m", "double-plate t_d of the strut box (strut_skin_thickness)",
+       &SbwConfiguration::strut_skin_thickness);
+  real("fuselage_junction.x", "m", "strut axis at the fuselage, x aft of the root LE (fuselage_junction_x)",
+       &SbwConfiguration::fuselage_junction_x);
+  real("fuselage_junction.y", "m", "strut axis at the fuselage, y (fuselage_junction_y)",
+       &SbwConfiguration::fuselage_junction_y);
+  real("fuselage_junction.z", "m", "strut axis at the fuselage, z (fuselage_junction_z)",
+       &SbwConfiguration::fuselage_junction_z);
+  real("fuel.mass", "kg", "fuel in the half wing's box (fuel_mass)", &SbwConfiguration::fuel_mass);
+  e.push_back(
+      {{"fuel.fraction", "1", "fuel_mass / fuel_capacity (1 = the spar-to-spar prism full at 800 kg/m^3)", K::kReal},
+       [](PointSettings& s, double v) { s.config.fuel_mass = v * fuel_capacity(s.config); },
+       always([](const PointSettings& s) { return s.config.fuel_mass / fuel_capacity(s.config); })});
+  real("fuel.outboard_eta", "1", "fuel from the root to this y / (b/2) (fuel_outboard_eta)",
+       &SbwConfiguration::fuel_outboard_eta);
+  e.push_back({{"wing.elastic_axis_fraction", "1", "chord fraction of the wing's elastic axis (unset: shear centres)",
+                K::kReal},
+               [](PointSettings& s, double v) { s.config.elastic_axis_fraction = v; },
+               [](const PointSettings& s) { return s.config.elastic_axis_fraction; }});
+  e.push_back({{"wing.skin_scale", "1", "multiplies every wing skin thickness t_d of the base (relative)", K::kReal},
+               [](PointSettings& s, double v) {
+                 for (double& t : s.config.wing_skin.thickness) t *= v;
+               },
+               [](const PointSettings&) -> std::optional<double> { return std::nullopt; }});
+  real("flight.altitude", "m", "altitude of the flutter analysis (analysis_altitude)",
+       &SbwConfiguration::analysis_altitude);
+  e.push_back(
+      {{"flight.mach", "1", "Mach of the DLM (ReferenceOptions::mach; unset: matched to the flutter speed)", K::kReal},
+       [](PointSettings& s, double v) { s.options.mach = v; },
+       [](const PointSettings& s) { return s.options.mach; }});
+  e.push_back(
+      {{"flight.load_factor", "1", "trim load factor n of the preload (ReferenceOptions::load_factor)", K::kReal},
+       [](PointSettings& s, double v) { s.options.load_factor = v; },
+       always([](const PointSettings& s) { return s.options.load_factor; })});
+  real("flight.cruise_altitude", "m", "altitude of the trim (cruise_altitude)", &SbwConfiguration::cruise_altitude);
+  real("structural_damping", "1", "structural damping g (structural_damping)", &SbwConfiguration::structural_damping);
+  e.push_back({{"compressive_force", "1", "0 / 1: include the strut-induced P Kg (compressive_force)", K::kBoolean},
+               [](PointSettings& s, double v) { s.config.compressive_force = v != 0.0; },
+               always([](const PointSettings& s) { return s.config.compressive_force ? 1.0 : 0.0; })});
+  real("slack_load_factor", "1", "load factor at which the strut engages (slack_load_factor)",
+       &SbwConfiguration::slack_load_factor);
+  e.push_back({{"n_modes", "1", "modes of the flutter analysis (n_modes)", K::kInteger},
+               [](PointSettings& s, double v) { s.config.n_modes = static_cast<int>(v); },
+               always([](const PointSettings& s) { return static_cast<double>(s.config.n_modes); })});
+  return e;
+}
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> e = make_entries();
+  return e;
+}
+
+}  // namespace
+
+const std::vector<study::ParameterInfo>& study_parameters();
+
+namespace {
+
+const Entry& entry(std::string_view name) {
+  for (const auto& x : entries())
+    if (x.info.name == name) return x;
+  (void)study::find_parameter(study_parameters(), name);  // throws the message with the suggestion
+  throw ArgumentError("unknown study parameter '" + std::string(name) + "'");
+}
+
+}  // namespace
+
+const std::vector<study::ParameterInfo>& study_parameters() {
+  static const std::vector<study::ParameterInfo> v = [] {
+    std::vector<study::ParameterInfo> r;
+    for (const auto& e : entries()) r.push_back(e.info);
+    return r;
+  }();
+  return v;
+}
+
+void set_parameter(PointSettings& settings, std::string_view name, double value) {
+  const Entry& e = entry(name);
+  study::check_parameter_value(e.info, value);
+  e.set(settings, value);
+}
+
+std::optional<double> get_parameter(const PointSettings& settings, std::string_view name) {
+  return entry(name).get(settings);
+}
+
+double fuel_capacity(const SbwConfiguration& c) {
+  const double y0 = c.wing_root_y, y1 = c.fuel_outboard_eta * c.half_span;
+  if (!(y1 > y0)) return 0.0;
+  const double box = c.wing_box.rear_spar - c.wing_box.front_spar;
+  const double g = 0.5 / std::sqrt(3.0);
+  double integral = 0.0;
+  for (double xi : {0.5 - g, 0.5 + g}) {
+    const double y = y0 + xi * (y1 - y0);
+    const double ch = c.chord(y);
+    integral += 0.5 * (y1 - y0) * box * ch * ch * c.thickness_ratio(y);
+  }
+  return kFuelDensity * integral;
+}
+
+namespace {
+
+constexpr std::string_view kCases[] = {"with_pkg", "without_pkg", "cantilever"};
+constexpr std::string_view kCaseQuantities[] = {"flutter_speed",    "flutter_frequency", "flutter_mode",
+                                                "divergence_speed", "flutter_ratio",     "mach"};
+constexpr std::string_view kGlobal[] = {"trim.alpha", "trim.strut_force", "trim.iterations", "buckling_factor",
+                                        "dive_speed"};
+
+std::string hex(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+
+// "<case>.<rest>" -> case index and rest; -1 when no case prefix.
+std::pair<int, std::string_view> split_case(std::string_view name) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string_view c = kCases[i];
+    if (name.size() > c.size() + 1 && name.substr(0, c.size()) == c && name[c.size()] == '.')
+      return {i, name.substr(c.size() + 1)};
+  }
+  return {-1, name};
+}
+
+// f<i> with i >= 1
+std::optional<int> frequency_index(std::string_view q) {
+  if (q.size() < 2 || q[0] != 'f') return std::nullopt;
+  int i = 0;
+  for (char c : q.substr(1)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    i = 10 * i + (c - '0');
+    if (i > 100000) return std::nullopt;
+  }
+  return i >= 1 ? std::optional<int>(i) : std::nullopt;
+}
+
+std::vector<std::string> output_examples() {
+  std::vector<std::string> v;
+  for (auto c : kCases) {
+    for (auto q : kCaseQuantities) v.push_back(std::string(c) + "." + std::string(q));
+    v.push_back(std::string(c) + ".f1");
+  }
+  for (auto g : kGlobal) v.emplace_back(g);
+  return v;
+}
+
+const FlutterCase& case_of(const ReferenceResult& r, int i) {
+  return i == 0 ? r.with_preload : i == 1 ? r.without_preload : r.cantilever;
+}
+
+}  // namespace
+
+void check_study_output(std::string_view name) {
+  const auto [c, q] = split_case(name);
+  bool ok = false;
+  if (c >= 0) {
+    for (auto k : kCaseQuantities) ok = ok || q == k;
+    ok = ok || frequency_index(q).has_value();
+  } else {
+    for (auto g : kGlobal) ok = ok || name == g;
+  }
+  if (ok) return;
+  const auto examples = output_examples();
+  std::ostringstream os;
+  os << "unknown study output '" << name << "'";
+  if (auto s = study::nearest_name(name, examples)) os << " (did you mean '" << *s << "'?)";
+  os << "; outputs are <case>.{flutter_speed, flutter_frequency, flutter_mode, divergence_speed, flutter_ratio, "
+        "mach, f1, f2, ...} with <case> = with_pkg, without_pkg, cantilever, and trim.alpha, trim.strut_force, "
+        "trim.iterations, buckling_factor, dive_speed";
+  throw ArgumentError(os.str());
+}
+
+std::vector<std::string> default_study_outputs(bool with_ratio, bool cantilever) {
+  std::vector<std::string> v;
+  std::vector<std::string> cases = {"with_pkg", "without_pkg"};
+  if (cantilever) cases.emplace_back("cantilever");
+  for (const auto& c : cases) {
+    v.push_back(c + ".flutter_speed");
+    v.push_back(c + ".flutter_frequency");
+    v.push_back(c + ".flutter_mode");
+    if (with_ratio) v.push_back(c + ".flutter_ratio");
+  }
+  v.emplace_back("with_pkg.divergence_speed");
+  v.emplace_back("buckling_factor");
+  v.emplace_back("trim.strut_force");
+  v.emplace_back("trim.alpha");
+  for (int i = 1; i <= 4; ++i) v.push_back("with_pkg.f" + std::to_string(i));
+  return v;
+}
+
+study::OutputValue extract_output(const ReferenceResult& r, std::string_view name, std::optional<double> v_ref) {
+  const auto [ci, q] = split_case(name);
+  study::OutputValue out;
+  auto need = [&](bool ok, const std::string& why) {
+    if (!ok) out.missing = std::string(name) + ": " + why;
+    return ok;
+  };
+  if (ci < 0) {
+    const bool trimmed = r.trim.status == Status::kSuccess;
+    if (name == "buckling_factor") {
+      if (need(trimmed && r.buckling_status == Status::kSuccess,
+               "buckling " + std::string(brace::to_string(trimmed ? r.buckling_status : r.trim.status))))
+        out.value = r.buckling_factor;
+    } else if (name == "dive_speed") {
+      out.value = r.dive_speed;
+    } else if (name == "trim.iterations") {
+      out.value = r.trim.iterations;
+    } else if (need(trimmed, "trim " + std::string(brace::to_string(r.trim.status)) +
+                                 (r.trim.message.empty() ? "" : " (" + r.trim.message + ")"))) {
+      out.value = name == "trim.alpha" ? r.trim.alpha : r.trim.strut_force;
+    }
+    return out;
+  }
+  const FlutterCase& c = case_of(r, ci);
+  if (auto i = frequency_index(q)) {
+    if (need(c.modes.frequency_hz.size() >= *i, "no mode " + std::to_string(*i) + " (" +
+                                                    std::to_string(c.modes.frequency_hz.size()) + " modes, " +
+                                                    std::string(brace::to_string(c.modes.status)) + ")"))
+      out.value = c.modes.frequency_hz[*i - 1];
+    return out;
+  }
+  const std::string not_solved = c.pk.message.empty() ? std::string("flutter not solved") : c.pk.message;
+  const std::string no_flutter = c.pk.branches.empty() ? not_solved
+                                                       : "no PK flutter crossing in the velocity range (" +
+                                                             std::string(brace::to_string(c.pk.status)) +
+                                                             (c.pk.message.empty() ? "" : ": ") + c.pk.message + ")";
+  if (q == "flutter_speed") {
+    if (need(c.flutter_speed.has_value(), no_flutter)) out.value = *c.flutter_speed;
+  } else if (q == "flutter_frequency") {
+    if (need(c.flutter_frequency.has_value(), no_flutter)) out.value = *c.flutter_frequency;
+  } else if (q == "flutter_mode") {
+    if (need(c.flutter_speed.has_value() && c.flutter_branch >= 0, no_flutter)) out.value = c.flutter_branch + 1;
+  } else if (q == "divergence_speed") {
+    if (need(c.divergence_speed.has_value(), "no PK divergence crossing in the velocity range"))
+      out.value = *c.divergence_speed;
+  } else if (q == "flutter_ratio") {
+    if (need(v_ref.has_value(), "no reference speed (the base point has no flutter speed)") &&
+        need(c.flutter_speed.has_value(), no_flutter))
+      out.value = *c.flutter_speed / *v_ref;
+  } else if (q == "mach") {
+    if (need(!c.pk.branches.empty(), not_solved)) out.value = c.mach;
+  }
+  return out;
+}
+
+PointSettings StudyModel::settings(const std::vector<std::string>& names, const std::vector<double>& x) const {
+  PointSettings s{base, options};
+  if (x.size() != names.size())
+    throw ArgumentError("StudyModel::settings: " + std::to_string(x.size()) + " values for " +
+                        std::to_string(names.size()) + " parameters");
+  for (std::size_t j = 0; j < x.size(); ++j) set_parameter(s, names[j], x[j]);
+  if (resize_skins) {
+    const SkinSizing z = size_reference_skins(s.config);
+    s.config.wing_skin = z.wing;
+    s.config.strut_skin_thickness = z.strut_thickness;
+  }
+  return s;
+}
+
+std::optional<double> StudyModel::base_value(std::string_view name) const {
+  return get_parameter(PointSettings{base, options}, name);
+}
+
+std::string StudyModel::unavailable(std::string_view name) const {
+  if (split_case(name).first == 2 && !options.cantilever) return "needs the 'cantilever' analysis";
+  return {};
+}
+
+bool StudyModel::needs_reference_speed(std::string_view name) const {
+  return split_case(name).second == "flutter_ratio";
+}
+
+void StudyModel::validate() const {
+  options.validate();
+  base.validate();
+}
+
+void StudyModel::check_point(const std::vector<std::string>& names, const std::vector<double>& values) const {
+  const PointSettings s = settings(names, values);
+  s.config.validate();
+  s.options.validate();
+}
+
+study::ModelEvaluation StudyModel::evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
+                                            const std::vector<std::string>& outputs,
+                                            std::optional<double> reference_speed,
+                                            const std::shared_ptr<aero::AicCache>& cache) const {
+  PointSettings s = settings(names, values);
+  if (cache) s.options.aic_cache = cache;
+  const ReferenceResult r = analysis ? analysis(s.config, s.options) : run_reference_analysis(s.config, s.options);
+  study::ModelEvaluation e;
+  e.aic_hits = r.aic_hits;
+  e.aic_misses = r.aic_misses;
+  for (const auto& o : outputs) e.outputs.push_back(extract_output(r, o, reference_speed));
+  return e;
+}
+
+std::string StudyModel::signature() const {
+  // Continues the study's "reference ..." line (study::Study::signature), so the text is the
+  // one studies wrote before the model interface: journals stay valid.
+  std::ostringstream os;
+  os << "resize " << resize_skins;
+  const auto& o = options;
+  os << "\noptions n " << hex(o.load_factor) << " mach " << (o.mach ? hex(*o.mach) : std::string("matched")) << " it "
+     << o.mach_iterations << " k " << o.k_method << " cant " << o.cantilever << " trim " << o.run_trim << " buck "
+     << o.run_buckling << " flut " << o.run_flutter << " v";
+  for (double v : o.velocities) os << " " << hex(v);
+  os << " k";
+  for (double v : o.reduced_frequencies) os << " " << hex(v);
+  const auto& g = o.generator;
+  os << " gen " << g.wing_elements_inboard << " " << g.wing_elements_outboard << " " << g.strut_elements << " "
+     << g.offset_elements << " " << g.section_stations << " " << g.polynomial_degree << " " << g.wing_chordwise_boxes
+     << " " << g.wing_spanwise_boxes_inboard << " " << g.wing_spanwise_boxes_outboard << " " << g.strut_chordwise_boxes
+     << " " << g.strut_spanwise_boxes << " " << static_cast<int>(g.formulation);
+  // The base configuration: the fields a study most often changes (the command adds the
+  // digest of the whole study file and base model to the signature it passes on).
+  const auto& b = base;
+  os << "\nbase " << b.name << " " << hex(b.junction_eta) << " " << hex(b.offset_length) << " " << hex(b.fuel_mass)
+     << " " << hex(b.analysis_altitude) << " " << hex(b.half_span) << " " << hex(b.fuselage_junction_x) << " "
+     << b.compressive_force << " " << b.n_modes;
+  return os.str();
+}
+
+}  // namespace brace::sbw
