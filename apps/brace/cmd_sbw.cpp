@@ -1,8 +1,8 @@
 // brace sbw: the strut-braced wing's reference analysis on the built-in aircraft (seed Table
 // 2.1 with the choices of docs/sbw-reference.md): model, trim with the slack strut, buckling
 // margin, modes and flutter with and without the compressive force, the strutless wing.
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +11,7 @@
 
 #include "brace/io/results/flutter_results.hpp"
 #include "brace/io/results/results.hpp"
+#include "brace/io/results/structure_results.hpp"
 #include "brace/io/results/vtk.hpp"
 #include "brace/sbw/reference_analysis.hpp"
 #include "brace/structure/assembly.hpp"
@@ -20,6 +21,19 @@ namespace brace::cli {
 
 namespace {
 namespace fs = std::filesystem;
+
+// The reference analysis is a report: it succeeds when its stages ran. No hard flutter up to the
+// end of the sweep is an answer (its line says so, humps listed), not a failure; a stage that
+// could not run (no trim, no modes, a flutter case not solved) gives its status's code.
+int reference_exit_code(const sbw::ReferenceResult& r) {
+  int code = kExitSuccess;
+  if (r.trim.status != Status::kSuccess) code = std::max(code, exit_code_of(r.trim.status));
+  const sbw::FlutterCase& c = r.with_preload;
+  if (c.modes.status != Status::kSuccess) code = std::max(code, exit_code_of(c.modes.status));
+  if (c.pk.branches.empty())
+    code = std::max(code, exit_code_of(c.pk.status == Status::kSuccess ? Status::kNoSolution : c.pk.status));
+  return code;
+}
 
 nlohmann::json case_json(const sbw::FlutterCase& c) {
   nlohmann::json j{{"label", c.label},
@@ -39,6 +53,18 @@ nlohmann::json case_json(const sbw::FlutterCase& c) {
     j["flutter_mode"] = c.flutter_branch + 1;
   }
   if (c.divergence_speed) j["divergence_speed_m_s"] = *c.divergence_speed;
+  j["aero_valid"] = c.aero_valid();
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& e : c.mode_energy)
+    names.push_back({{"mode", e.mode + 1},
+                     {"frequency_hz", e.frequency_hz},
+                     {"name", e.name},
+                     {"energy", io::mode_energy_to_json(e)}});
+  j["mode_names"] = names;
+  const nlohmann::json m = io::flutter_metrics_to_json(c.metrics, [&](int mode) { return mode + 1; });
+  j["crossings"] = m["crossings"];
+  j["first_hard_flutter"] = m["first_hard_flutter"];
+  j["damping_criterion"] = m["damping_criterion"];
   return j;
 }
 
@@ -60,9 +86,9 @@ io::FlutterCase plot_case(const sbw::FlutterCase& c, const std::string& tag, dou
 nlohmann::json write_spanload(const sbw::ReferenceResult& r, const fs::path& dir, std::vector<std::string>& written) {
   const auto& mesh = r.model.mesh;
   const auto& trim = r.trim;
-  nlohmann::json sl{{"title", "trimmed spanload at n = 1, cruise (" + std::string(to_string(trim.status)) + ")"},
-                    {"junction_y_m", r.model.model.nodes[r.model.model.node_index(r.model.junction_wing, "junction")]
-                                         .position.y()}};
+  nlohmann::json sl{
+      {"title", "trimmed spanload at n = 1, cruise (" + std::string(to_string(trim.status)) + ")"},
+      {"junction_y_m", r.model.model.nodes[r.model.model.node_index(r.model.junction_wing, "junction")].position.y()}};
   if (trim.panel_normal_force.size() != mesh.n_panel()) return nlohmann::json();
   const double q = 0.5 * r.trim_density * r.trim_velocity * r.trim_velocity;
   io::CsvWriter strips({"surface", "strip", "y_m", "z_m", "chord_m", "width_m", "normal_force_n",
@@ -77,8 +103,8 @@ nlohmann::json write_spanload(const sbw::ReferenceResult& r, const fs::path& dir
       double f = 0.0;
       for (int p : st.panels) f += trim.panel_normal_force[p];
       const double per_span = st.width > 0.0 ? f / st.width : 0.0;
-      strips.add_row({mesh.surface_names[s], static_cast<std::int64_t>(i), st.leading_edge_mid.y(), st.leading_edge_mid.z(),
-                      st.chord, st.width, f, per_span, q > 0.0 ? per_span / q : 0.0});
+      strips.add_row({mesh.surface_names[s], static_cast<std::int64_t>(i), st.leading_edge_mid.y(),
+                      st.leading_edge_mid.z(), st.chord, st.width, f, per_span, q > 0.0 ? per_span / q : 0.0});
       ys.push_back(st.leading_edge_mid.y());
       fs.push_back(per_span);
     }
@@ -91,8 +117,8 @@ nlohmann::json write_spanload(const sbw::ReferenceResult& r, const fs::path& dir
   written.push_back("spanload.csv");
 
   const structure::AssembledModel am(r.model.model);
-  io::CsvWriter wing({"element", "y_a_m", "y_b_m", "axial_force_n", "shear_force_n", "flap_bending_moment_a_n_m",
-                      "torque_a_n_m"});
+  io::CsvWriter wing(
+      {"element", "y_a_m", "y_b_m", "axial_force_n", "shear_force_n", "flap_bending_moment_a_n_m", "torque_a_n_m"});
   std::vector<double> yw, nw, mw;
   for (const auto& id : r.model.wing_elements) {
     const int e = r.model.model.beam_index(id, "spanload");
@@ -108,8 +134,8 @@ nlohmann::json write_spanload(const sbw::ReferenceResult& r, const fs::path& dir
     const Eigen::Vector3d f_global = ed.rotation.transpose() * f.segment<3>(0);
     const double ya = r.model.model.nodes[ed.node_a].position.y(), yb = r.model.model.nodes[ed.node_b].position.y();
     const double axial = trim.axial_force.size() > e ? trim.axial_force[e] : 0.0;
-    wing.add_row({static_cast<std::int64_t>(id.value), ya, yb, axial, f_global.z(), m_global.dot(perp),
-                  m_global.dot(ex)});
+    wing.add_row(
+        {static_cast<std::int64_t>(id.value), ya, yb, axial, f_global.z(), m_global.dot(perp), m_global.dot(ex)});
     yw.push_back(ya);
     nw.push_back(axial);
     mw.push_back(m_global.dot(perp));
@@ -147,7 +173,7 @@ int run_sbw_reference(const sbw::SbwConfiguration& c, const sbw::ReferenceOption
   nlohmann::json st = nlohmann::json::object();
   for (const auto& [k, v] : r.seconds) st[k] = v;
   j["seconds"] = st;
-  if (out.empty()) return r.with_preload.flutter_speed ? kExitSuccess : exit_code_of(Status::kNoSolution);
+  if (out.empty()) return reference_exit_code(r);
   const fs::path dir(out);
   fs::create_directories(dir);
   std::vector<std::string> written;
@@ -186,8 +212,7 @@ int run_sbw_reference(const sbw::SbwConfiguration& c, const sbw::ReferenceOption
       if (fc->modes.frequency_hz.size() == 0) continue;
       summary.add_row({fc->label, fc->mach, cell(fc->flutter_speed), cell(fc->flutter_frequency),
                        static_cast<std::int64_t>(fc->flutter_branch + 1), cell(fc->divergence_speed),
-                       fc->modes.frequency_hz[0],
-                       std::string(to_string(fc->pk.status))});
+                       fc->modes.frequency_hz[0], std::string(to_string(fc->pk.status))});
     }
     summary.write(dir / "flutter_summary.csv");
     written.push_back("flutter_summary.csv");
@@ -212,7 +237,7 @@ int run_sbw_reference(const sbw::SbwConfiguration& c, const sbw::ReferenceOption
   std::cout << "\nresults written to " << out << "/:";
   for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
-  return r.with_preload.flutter_speed ? kExitSuccess : exit_code_of(Status::kNoSolution);
+  return reference_exit_code(r);
 }
 
 void register_sbw(CLI::App& app, int& exit_code) {

@@ -19,6 +19,9 @@ outputs:
   - with_pkg.flutter_frequency
   - with_pkg.flutter_mode
   - without_pkg.flutter_mode
+  - with_pkg.criterion_speed
+  - without_pkg.criterion_speed
+  - with_pkg.first_crossing_speed
   - with_pkg.divergence_speed
   - buckling_factor
   - trim.strut_force

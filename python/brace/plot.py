@@ -585,7 +585,9 @@ def study_json(json_path, outdir, dpi=110):
     with _layout_errors(json_path, what):
         rows = [r for r in t["rows"] if r["status"] != "failed"]
         outputs = t["outputs"]
-        ratio = any(k + ".flutter_ratio" in outputs for k, *_ in _STUDY_CASES)
+        # ratios when the table has any (none when the base point has no flutter speed: V_ref
+        # is then missing, and the speeds are drawn instead)
+        ratio = any(r["outputs"].get(k + ".flutter_ratio") is not None for r in rows for k, *_ in _STUDY_CASES)
         vref = t.get("reference_speed_m_s")
         for p in t["parameters"]:
             fig, ax = _figure(None, figsize=(6.4, 4.4))
@@ -600,13 +602,20 @@ def study_json(json_path, outdir, dpi=110):
                     groups = [(v, [r for r in rows if r["parameters"][others[0]] == v]) for v in values]
             for gi, (value, group) in enumerate(groups):
                 for key, label, colour, style in _STUDY_CASES:
-                    y_key = next((k for k in (key + ".flutter_ratio", key + ".flutter_speed") if k in outputs), None)
+                    keys = (key + ".flutter_ratio", key + ".flutter_speed") if ratio else (key + ".flutter_speed",)
+                    y_key = next((k for k in keys if k in outputs), None)
                     if y_key is None:
                         continue
                     if value is not None:
                         label = f"{label}, {others[0]} = {value:.4g}"
                         colour = f"C{gi}"
                     plotted |= _draw_study_case(ax, group, p, y_key, key + ".flutter_mode", label, colour, style)
+                for key, label, colour, style in _STUDY_CASES:
+                    c_key = key + ".criterion_speed"
+                    if ratio or c_key not in outputs or value is not None:
+                        continue
+                    plotted |= _draw_study_case(ax, group, p, c_key, None,
+                                                label + ": g = -0.03 (MIL-A-8870C)", colour, ":")
             if not plotted:
                 continue
             ax.set_xlabel(p + " [SI]")

@@ -402,10 +402,20 @@ class SbwFlutterCase:
     pk: FlutterResult = field(default_factory=FlutterResult)
     k: FlutterResult = field(default_factory=FlutterResult)
     mach: float = 0.0
-    flutter_speed: Optional[float] = None             #: lowest PK flutter crossing [m/s TAS]
+    flutter_speed: Optional[float] = None             #: lowest hard PK flutter crossing [m/s TAS]
     flutter_frequency: Optional[float] = None         #: [Hz]
     divergence_speed: Optional[float] = None          #: [m/s]
     flutter_branch: int = -1
+    aero_valid: bool = True                           #: the matched Mach was not capped
+    #: every PK flutter crossing classified: dicts {class ("hard" / "hump"), mode, branch, velocity,
+    #: frequency_hz, peak_damping, peak_velocity, restabilises_at, rises_to_sweep_end,
+    #: criterion_velocity, description} (aeroelastic/flutter_metrics.hpp)
+    crossings: List[dict] = field(default_factory=list)
+    criterion_damping: float = 0.03                   #: MIL-A-8870C damping margin g
+    criterion_velocity: Optional[float] = None        #: where a branch's g rises through -criterion [m/s]
+    #: per mode: {mode (0-based), frequency_hz, name, kinetic / strain: {axial, torsion,
+    #: vertical_bending, in_plane_bending, other}, components: {name: (kinetic, strain)}}
+    mode_energy: List[dict] = field(default_factory=list)
 
 
 @dataclass

@@ -37,6 +37,37 @@ py::object case_to_py(const sbw::FlutterCase& c) {
   d["flutter_frequency"] = optional_double(c.flutter_frequency);
   d["divergence_speed"] = optional_double(c.divergence_speed);
   d["flutter_branch"] = c.flutter_branch;
+  d["aero_valid"] = c.aero_valid();
+  py::list xs;
+  for (const auto& x : c.metrics.crossings) {
+    py::dict e;
+    e["class"] = aeroelastic::to_string(x.kind), e["mode"] = x.mode, e["branch"] = x.crossing.branch;
+    e["velocity"] = x.crossing.velocity, e["frequency_hz"] = x.crossing.frequency_hz;
+    e["peak_damping"] = x.peak_damping, e["peak_velocity"] = x.peak_velocity;
+    e["restabilises_at"] = optional_double(x.restabilises_at), e["rises_to_sweep_end"] = x.rises_to_sweep_end;
+    e["criterion_velocity"] = optional_double(x.criterion_velocity), e["description"] = x.description;
+    xs.append(e);
+  }
+  d["crossings"] = xs;
+  py::list names;
+  for (const auto& e : c.mode_energy) {
+    py::dict m;
+    m["mode"] = e.mode, m["frequency_hz"] = e.frequency_hz, m["name"] = e.name;
+    auto shares = [](const structure::EnergyShares& x) {
+      py::dict s;
+      s["axial"] = x.axial, s["torsion"] = x.torsion, s["vertical_bending"] = x.vertical_bending;
+      s["in_plane_bending"] = x.in_plane_bending, s["other"] = x.other;
+      return s;
+    };
+    m["kinetic"] = shares(e.kinetic), m["strain"] = shares(e.strain);
+    py::dict comp;
+    for (const auto& k : e.components) comp[py::str(k.name)] = py::make_tuple(k.kinetic, k.strain);
+    m["components"] = comp;
+    names.append(m);
+  }
+  d["mode_energy"] = names;
+  d["criterion_damping"] = c.metrics.criterion_damping;
+  d["criterion_velocity"] = optional_double(c.metrics.criterion_velocity);
   return make("SbwFlutterCase", d);
 }
 

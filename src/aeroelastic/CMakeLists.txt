@@ -2,7 +2,7 @@
 # divergence, trim. Sources join the list as they land.
 set(_aeroelastic_sources "")
 foreach(f atmosphere.cpp spline.cpp modal_model.cpp generalized_forces.cpp flutter.cpp flutter_k.cpp flutter_pk.cpp
-          flutter_g.cpp mode_tracking.cpp divergence.cpp trim.cpp flutter_chain.cpp)
+          flutter_g.cpp mode_tracking.cpp divergence.cpp trim.cpp flutter_metrics.cpp flutter_chain.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND _aeroelastic_sources ${f})
   endif()

@@ -3,12 +3,13 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
 
+#include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/core/error.hpp"
 
 namespace brace::aeroelastic {
@@ -126,9 +127,9 @@ int least_stable_real(const Roots& r, int pick, cd guess, const std::vector<cd>&
 // One PK root at one flight condition: the root, the state matrix's roots at its k, and how
 // the matching iteration ended.
 struct PkRoot {
-  Roots roots;        // of the last state matrix
-  int pick = -1;      // index of the root in `roots`; -1 when no root continues the branch
-  cd p;               // the root [1/s]
+  Roots roots;    // of the last state matrix
+  int pick = -1;  // index of the root in `roots`; -1 when no root continues the branch
+  cd p;           // the root [1/s]
   bool converged = false;
   bool extrapolated = false;
   int iterations = 0;
@@ -224,7 +225,7 @@ FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const Flutt
   // rigid-body modes: no stiffness of their own (frequency below 1e-6 of the highest)
   std::vector<bool> rigid(n_track, false);
   for (int r = 0; r < n_track; ++r) rigid[r] = w0[r] <= 1e-6 * std::max(w0.maxCoeff(), 1e-300);
-  std::vector<cd> rigid_entries;  // the start roots of the rigid-body branches (first velocity)
+  std::vector<cd> rigid_entries;                     // the start roots of the rigid-body branches (first velocity)
   std::vector<bool> was_oscillatory(n_track, true);  // the branch's last root was complex
   res.branches.resize(n_track);
   for (int r = 0; r < n_track; ++r) res.branches[r].mode = r;
@@ -703,16 +704,30 @@ const FlutterCrossing* FlutterResult::first_flutter() const {
 std::string FlutterResult::report() const {
   std::ostringstream os;
   os << display_name(method) << ": ";
-  const FlutterCrossing* f = first_flutter();
+  // The headline is the first hard crossing; humps below it are named (flutter_metrics.hpp).
+  const FlutterMetrics metrics = classify_crossings(*this);
+  const ClassifiedCrossing* hard = metrics.first_hard();
+  const FlutterCrossing* f = hard != nullptr ? &hard->crossing : nullptr;
   const FlutterCrossing* d = nullptr;
   for (const FlutterCrossing& c : crossings)
     if (c.kind == FlutterCrossing::Kind::kDivergence && d == nullptr) d = &c;
-  if (f != nullptr)
+  bool any = false;
+  if (f != nullptr) {
     os << "flutter on branch " << f->branch + 1 << " at V = " << f->velocity << " m/s (EAS " << f->eas
        << " m/s), f = " << f->frequency_hz << " Hz, k = " << f->reduced_frequency;
-  if (d != nullptr)
-    os << (f ? "; " : "") << "divergence on branch " << d->branch + 1 << " at V = " << d->velocity << " m/s";
-  if (f == nullptr && d == nullptr) os << message;
+    any = true;
+  }
+  for (const ClassifiedCrossing& c : metrics.crossings) {
+    if (c.kind != CrossingClass::kHump || (f != nullptr && c.crossing.velocity > f->velocity)) continue;
+    os << (any ? "; " : "") << (f == nullptr && !any ? "no hard flutter; " : "") << "hump on branch "
+       << c.crossing.branch + 1 << " at V = " << c.crossing.velocity << " m/s (peak g " << c.peak_damping << ")";
+    any = true;
+  }
+  if (d != nullptr) {
+    os << (any ? "; " : "") << "divergence on branch " << d->branch + 1 << " at V = " << d->velocity << " m/s";
+    any = true;
+  }
+  if (!any) os << message;
   os << " [" << to_string(status) << "]";
   return os.str();
 }

@@ -43,7 +43,8 @@ GafTable gaf_table(const ModalShapes& shapes, const geometry::Mesh& mesh, double
     ao.validate();
     std::vector<aero::MotionSamples> samples;
     samples.reserve(static_cast<std::size_t>(shapes.n_mode()));
-    for (int j = 0; j < shapes.n_mode(); ++j) samples.push_back({shapes.h.col(j), shapes.dhdx.col(j), shapes.h_load.col(j)});
+    for (int j = 0; j < shapes.n_mode(); ++j)
+      samples.push_back({shapes.h.col(j), shapes.dhdx.col(j), shapes.h_load.col(j)});
     t.mach = mach;
     t.reference_semichord = ao.reference_semichord;
     t.k = ks;
@@ -55,13 +56,17 @@ GafTable gaf_table(const ModalShapes& shapes, const geometry::Mesh& mesh, double
   return t;
 }
 
-CriticalCrossings critical_crossings(const FlutterResult& result, double min_frequency_hz) {
+CriticalCrossings critical_crossings(const FlutterResult& result, double min_frequency_hz,
+                                     const CrossingClassOptions& classes) {
   CriticalCrossings c;
+  c.metrics = classify_crossings(result, classes);
+  if (const ClassifiedCrossing* h = c.metrics.first_hard(min_frequency_hz)) {
+    c.hard = *h;
+    c.flutter = h->crossing;
+    c.flutter_mode = h->mode;
+  }
   for (const auto& x : result.crossings) {
-    if (x.kind == FlutterCrossing::Kind::kFlutter && !c.flutter && x.frequency_hz > min_frequency_hz) {
-      c.flutter = x;
-      c.flutter_mode = result.branches[static_cast<std::size_t>(x.branch)].mode;
-    }
+    if (x.kind == FlutterCrossing::Kind::kFlutter && !c.first_any && x.frequency_hz > min_frequency_hz) c.first_any = x;
     if (x.kind == FlutterCrossing::Kind::kDivergence && !c.divergence) c.divergence = x;
   }
   return c;
@@ -128,8 +133,8 @@ MatchedMachResult match_mach(const std::function<std::optional<double>(double ma
   }
   if (!r.matched && r.flutter_speed)
     r.notes.push_back("the matched Mach did not settle in " + std::to_string(o.max_iterations) +
-                      " iterations (last Q(k) at M " + std::to_string(r.mach) + ", V_f / a = " +
-                      std::to_string(*r.flutter_speed / a) + ")");
+                      " iterations (last Q(k) at M " + std::to_string(r.mach) +
+                      ", V_f / a = " + std::to_string(*r.flutter_speed / a) + ")");
   if (!o.mach && r.flutter_speed && r.limited)
     r.notes.push_back("the matched Mach V_f / a = " + std::to_string(*r.flutter_speed / a) + " is above the limit " +
                       std::to_string(o.mach_limit) + " of the linear doublet lattice (transonic): Q(k) at M " +
@@ -174,8 +179,9 @@ FlutterChainResult run_flutter_chain(const ModalModel& model, const geometry::Me
     Stopwatch watch;
     const auto table = run.gaf.find(s.mach);
     if (table == run.gaf.end())
-      throw FlutterChainError(FlutterChainError::Stage::kSolve, i,
-                              "no Q(k) table at Mach " + format_g(s.mach) + " (the tables' Machs are the requested ones)");
+      throw FlutterChainError(
+          FlutterChainError::Stage::kSolve, i,
+          "no Q(k) table at Mach " + format_g(s.mach) + " (the tables' Machs are the requested ones)");
     try {
       run.solves.push_back(solve_flutter(model.structure, table->second, s.options));
     } catch (const ArgumentError& e) {

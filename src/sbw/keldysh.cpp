@@ -7,8 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/divergence.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/core/error.hpp"
 #include "brace/core/text.hpp"
@@ -285,7 +285,12 @@ KeldyshResult solve_keldysh(const KeldyshWing& w, const std::optional<StrutSuppo
   }
   r.pk = aeroelastic::solve_flutter(mm.structure, gaf, fo);
   if (r.pk.status == Status::kNotConverged) worse(r.pk.status, "PK: " + r.pk.message);
-  const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(r.pk, 0.0);  // oscillatory only
+  // Oscillatory crossings only; and every one counts: the published boundary (Mailybaev &
+  // Seyranian) is mathematical stability, where any Re p > 0 is unstable, so no crossing is
+  // set aside as a hump here (hump_peak_damping = 0).
+  aeroelastic::CrossingClassOptions every_crossing;
+  every_crossing.hump_peak_damping = 0.0;
+  const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(r.pk, 0.0, every_crossing);
   if (x.flutter) {
     r.flutter_speed = x.flutter->velocity;
     r.flutter_frequency = 2.0 * kPi * x.flutter->frequency_hz;

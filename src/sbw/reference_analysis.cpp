@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/aeroelastic/spline.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 #include "brace/core/timing.hpp"
 #include "brace/structure/assembly.hpp"
 
@@ -38,6 +40,7 @@ std::vector<double> default_ks() {
 
 void ReferenceOptions::validate() const {
   generator.validate();
+  crossing_classes.validate();
   if (!(load_factor > 0.0) || !std::isfinite(load_factor))
     throw ArgumentError("ReferenceOptions.load_factor must be > 0, got " + std::to_string(load_factor));
   for (std::size_t i = 0; i < velocities.size(); ++i)
@@ -52,7 +55,8 @@ void ReferenceOptions::validate() const {
   if (!(mach_limit > 0.0 && mach_limit < 1.0))
     throw ArgumentError("ReferenceOptions.mach_limit must be in (0, 1), got " + std::to_string(mach_limit));
   if (run_buckling && !run_trim)
-    throw ArgumentError("ReferenceOptions.run_buckling needs run_trim (the buckling factor multiplies the trimmed forces)");
+    throw ArgumentError(
+        "ReferenceOptions.run_buckling needs run_trim (the buckling factor multiplies the trimmed forces)");
 }
 
 BucklingFactor buckling_factor(const structure::AssembledModel& model, const Eigen::VectorXd& axial) {
@@ -98,8 +102,8 @@ structure::ModesResult preloaded_modes(const structure::AssembledModel& model, c
 namespace {
 
 // Flutter of one structural model: GAF at `mach`, PK (and K) at the analysis density.
-void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel& mm, double mach, double rho,
-                double b, const ReferenceOptions& o, aero::AicCache& cache) {
+void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel& mm, double mach, double rho, double b,
+                const ReferenceOptions& o, aero::AicCache& cache) {
   c.mach = mach;
   aeroelastic::GafOptions go;
   go.aero.method = aero::UnsteadyMethod::kDlm;
@@ -118,7 +122,9 @@ void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel
     for (double k = 1.0; k >= 0.02 - 1e-12; k -= 0.0025) ko.reduced_frequencies.push_back(k);
     c.k = aeroelastic::solve_flutter(mm.structure, gaf, ko);
   }
-  const aeroelastic::CriticalCrossings x = aeroelastic::critical_crossings(c.pk);
+  aeroelastic::CriticalCrossings x =
+      aeroelastic::critical_crossings(c.pk, -std::numeric_limits<double>::infinity(), o.crossing_classes);
+  c.metrics = std::move(x.metrics);
   c.flutter_speed.reset();
   c.flutter_frequency.reset();
   c.divergence_speed.reset();
@@ -128,6 +134,14 @@ void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel
     c.flutter_frequency = x.flutter->frequency_hz;
   }
   if (x.divergence) c.divergence_speed = x.divergence->velocity;
+}
+
+// The components of the mode names: wing, strut, offset beam (those the model has).
+std::vector<structure::ComponentGroup> component_groups(const SbwModel& m) {
+  std::vector<structure::ComponentGroup> g{{"wing", m.wing_elements}};
+  if (!m.strut_elements.empty()) g.push_back({"strut", m.strut_elements});
+  if (!m.offset_elements.empty()) g.push_back({"offset beam", m.offset_elements});
+  return g;
 }
 
 // Flutter with the Mach matched to the flutter speed at the analysis altitude (or given), from
@@ -285,8 +299,11 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
                     config.structural_damping, options, cache, r);
     else
       r.cantilever.modes = m_cant;
+    r.cantilever.mode_energy = structure::mode_energies(ac, r.cantilever.modes, component_groups(cant));
     r.seconds.emplace_back("cantilever", seconds_since(t0));
   }
+  r.with_preload.mode_energy = structure::mode_energies(am, r.with_preload.modes, component_groups(r.model));
+  r.without_preload.mode_energy = structure::mode_energies(am, r.without_preload.modes, component_groups(r.model));
   r.aic_hits = cache.hits() - hits0;
   r.aic_misses = cache.misses() - misses0;
   // Dive speed: our assumption V_D = 1.25 V_C in EAS (the usual preliminary-design margin; FAR
@@ -311,20 +328,52 @@ std::string ReferenceResult::report() const {
     os << "  buckling: the trimmed internal forces x " << buckling_factor << "\n";
   else
     os << "  buckling: " << to_string(buckling_status) << "\n";
+  auto name_of = [](const FlutterCase& c, int mode) {
+    return mode >= 0 && static_cast<std::size_t>(mode) < c.mode_energy.size()
+               ? " (" + c.mode_energy[static_cast<std::size_t>(mode)].name + ")"
+               : std::string();
+  };
   auto line = [&](const FlutterCase& c) {
     if (c.modes.frequency_hz.size() == 0) return;
     os << "  " << c.label << ": f1..f3 = " << c.modes.frequency_hz[0] << ", "
        << (c.modes.frequency_hz.size() > 1 ? c.modes.frequency_hz[1] : 0.0) << ", "
        << (c.modes.frequency_hz.size() > 2 ? c.modes.frequency_hz[2] : 0.0) << " Hz; ";
     if (c.flutter_speed)
-      os << "PK flutter " << *c.flutter_speed << " m/s (" << *c.flutter_speed / 0.3048 << " ft/s), "
-         << *c.flutter_frequency << " Hz, branch of mode " << c.flutter_branch + 1 << ", M " << c.mach;
+      os << "PK flutter (hard) " << *c.flutter_speed << " m/s (" << *c.flutter_speed / 0.3048 << " ft/s), "
+         << *c.flutter_frequency << " Hz, branch of mode " << c.flutter_branch + 1 << name_of(c, c.flutter_branch)
+         << ", M " << c.mach
+         << (c.aero_valid() ? "" : " -- NOT VALID: V_f / a is above the Mach limit of the linear doublet lattice");
     else if (c.pk.branches.empty())
       os << (c.pk.message.empty() ? std::string("flutter not solved") : c.pk.message);
-    else
-      os << "no PK flutter in range (" << c.pk.message << ")";
+    else {
+      double v_max = 0.0;
+      for (const auto& b : c.pk.branches)
+        if (!b.points.empty()) v_max = std::max(v_max, b.points.back().velocity);
+      std::size_t n_humps = 0;
+      for (const auto& h : c.metrics.crossings) n_humps += h.kind == aeroelastic::CrossingClass::kHump;
+      os << "no hard PK flutter up to " << v_max << " m/s (Q(k) at M " << c.mach << "; " << n_humps
+         << " hump(s) below)";
+    }
     if (c.divergence_speed) os << "; divergence " << *c.divergence_speed << " m/s";
     os << "\n";
+    std::string humps;
+    for (const auto& h : c.metrics.crossings)
+      if (h.kind == aeroelastic::CrossingClass::kHump)
+        humps += (humps.empty() ? "" : "; ") + ("mode " + std::to_string(h.mode + 1) + name_of(c, h.mode) + " at " +
+                                                format_g(h.crossing.velocity, 6) + " m/s, " +
+                                                format_g(h.crossing.frequency_hz, 4) + " Hz (" + h.description + ")");
+    if (!humps.empty()) os << "      humps (not flutter): " << humps << "\n";
+    if (!c.mode_energy.empty()) {
+      os << "      modes:";
+      for (std::size_t i = 0; i < c.mode_energy.size() && i < 8; ++i)
+        os << (i ? ";" : "") << " " << i + 1 << " " << format_g(c.mode_energy[i].frequency_hz, 4) << " Hz "
+           << c.mode_energy[i].name;
+      os << "\n";
+    }
+    if (c.metrics.criterion_velocity)
+      os << "      damping g reaches -" << c.metrics.criterion_damping << " (MIL-A-8870C margin) at "
+         << *c.metrics.criterion_velocity << " m/s, branch of mode "
+         << c.pk.branches[static_cast<std::size_t>(c.metrics.criterion_branch)].mode + 1 << "\n";
   };
   line(with_preload);
   line(without_preload);

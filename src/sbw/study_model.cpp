@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
+#include "brace/core/text.hpp"
 
 namespace brace::sbw {
 
@@ -152,8 +153,9 @@ double fuel_capacity(const SbwConfiguration& c) {
 namespace {
 
 constexpr std::string_view kCases[] = {"with_pkg", "without_pkg", "cantilever"};
-constexpr std::string_view kCaseQuantities[] = {"flutter_speed",    "flutter_frequency", "flutter_mode",
-                                                "divergence_speed", "flutter_ratio",     "mach"};
+constexpr std::string_view kCaseQuantities[] = {"flutter_speed",    "flutter_frequency",   "flutter_mode",
+                                                "divergence_speed", "flutter_ratio",       "mach",
+                                                "criterion_speed",  "first_crossing_speed"};
 constexpr std::string_view kGlobal[] = {"trim.alpha", "trim.strut_force", "trim.iterations", "buckling_factor",
                                         "dive_speed"};
 
@@ -216,6 +218,7 @@ void check_study_output(std::string_view name) {
   os << "unknown study output '" << name << "'";
   if (auto s = study::nearest_name(name, examples)) os << " (did you mean '" << *s << "'?)";
   os << "; outputs are <case>.{flutter_speed, flutter_frequency, flutter_mode, divergence_speed, flutter_ratio, "
+        "criterion_speed, first_crossing_speed, "
         "mach, f1, f2, ...} with <case> = with_pkg, without_pkg, cantilever, and trim.alpha, trim.strut_force, "
         "trim.iterations, buckling_factor, dive_speed";
   throw ArgumentError(os.str());
@@ -288,6 +291,16 @@ study::OutputValue extract_output(const ReferenceResult& r, std::string_view nam
     if (need(v_ref.has_value(), "no reference speed (the base point has no flutter speed)") &&
         need(c.flutter_speed.has_value(), no_flutter))
       out.value = *c.flutter_speed / *v_ref;
+  } else if (q == "criterion_speed") {
+    if (need(c.metrics.criterion_velocity.has_value(),
+             c.pk.branches.empty() ? not_solved
+                                   : "no branch reaches the damping criterion g = -" +
+                                         format_g(c.metrics.criterion_damping, 3) + " in the velocity range"))
+      out.value = *c.metrics.criterion_velocity;
+  } else if (q == "first_crossing_speed") {
+    if (need(!c.metrics.crossings.empty(),
+             c.pk.branches.empty() ? not_solved : "no PK flutter crossing of any class in the velocity range"))
+      out.value = c.metrics.crossings.front().crossing.velocity;
   } else if (q == "mach") {
     if (need(!c.pk.branches.empty(), not_solved)) out.value = c.mach;
   }

@@ -23,10 +23,10 @@ brace_cli_test(unknown_option 1 "" ${BRACE_EXE} modes ${IN}/tapered_cantilever.y
 brace_cli_test(missing_file 1 "does not exist|File does not exist" ${BRACE_EXE} check no_such_model.yaml)
 
 # the main job on the built-in reference case and on the example file
-brace_cli_test(run_builtin 0 "strut-braced wing reference analysis.*strut force.*with P Kg: .*PK flutter [0-9.]+ m/s.*results written to builtin-results/: results\\.json spanload\\.csv wing_internal_forces\\.csv flutter\\.json modes\\.vtk modes_preloaded\\.vtk flutter_summary\\.csv" ${BRACE_EXE} run -o builtin-results)
+brace_cli_test(run_builtin 0 "strut-braced wing reference analysis.*strut force.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*results written to builtin-results/: results\\.json spanload\\.csv wing_internal_forces\\.csv flutter\\.json modes\\.vtk modes_preloaded\\.vtk flutter_summary\\.csv" ${BRACE_EXE} run -o builtin-results)
 # brace run on a strut-braced-wing configuration file (io/yaml/sbw_yaml.hpp), and its errors
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/yaml/sbw_yaml.cpp)
-  brace_cli_test(run_sbw_yaml 0 "strut-braced wing reference analysis.*with P Kg: .*PK flutter [0-9.]+ m/s.*results written to sbw-yaml-results/"
+  brace_cli_test(run_sbw_yaml 0 "strut-braced wing reference analysis.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*results written to sbw-yaml-results/"
                  ${BRACE_EXE} run ${EX}/strut_braced_wing.yaml -o sbw-yaml-results)
   brace_cli_test(error_sbw_bad_key 2 "sbw_bad_key\\.yaml:4:.*span_fractoin.*did you mean 'span_fraction'"
                  ${BRACE_EXE} run ${IN}/sbw_bad_key.yaml -o sbw-bad)
@@ -169,7 +169,7 @@ brace_cli_test(export_nastran_runs 0 "E I G E N V A L U E S.*2\\.361970E\\+00"
 set_tests_properties(cli.export_nastran_runs PROPERTIES FIXTURES_REQUIRED nastran_export)
 brace_cli_test(error_export_nastran_missing 1 "File does not exist" ${BRACE_EXE} export-nastran ${IN}/no_such.yaml out.bdf)
 # brace sbw: the strut-braced wing reference analysis on the built-in aircraft
-brace_cli_test(sbw_reference 0 "strut force [0-9.e+]+ N.*with P Kg: .*PK flutter [0-9.]+ m/s.*without P Kg: .*PK flutter [0-9.]+ m/s.*cantilever"
+brace_cli_test(sbw_reference 0 "strut force [0-9.e+]+ N.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*without P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*cantilever"
                ${BRACE_EXE} sbw --json sbw-results/sbw.json)
 
 # brace envelope: the flutter boundary against FAR 25.629 (two altitudes, zero fuel) and its errors

@@ -30,6 +30,7 @@
 #include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/divergence.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/aeroelastic/generalized_forces.hpp"
 #include "brace/aeroelastic/modal_model.hpp"
 #include "brace/aeroelastic/spline.hpp"
@@ -69,16 +70,21 @@ struct GafOptions {
 [[nodiscard]] GafTable gaf_table(const ModalShapes& shapes, const geometry::Mesh& mesh, double mach,
                                  const GafOptions& options, aero::AicCache* cache = nullptr);
 
-/// The first crossings of a flutter result, by increasing velocity.
+/// The first crossings of a flutter result, by increasing velocity, with the classes of
+/// flutter_metrics.hpp: the headline is the first **hard** crossing; humps below it are listed.
 struct CriticalCrossings {
-  std::optional<FlutterCrossing> flutter;     ///< the lowest flutter crossing (above the frequency floor)
+  std::optional<FlutterCrossing> flutter;     ///< the lowest hard flutter crossing (above the frequency floor)
   std::optional<FlutterCrossing> divergence;  ///< the lowest divergence crossing
   int flutter_mode = -1;                      ///< index of the structural mode its branch starts from
+  std::optional<ClassifiedCrossing> hard;     ///< `flutter` with its class data
+  std::optional<FlutterCrossing> first_any;   ///< the lowest flutter crossing of any class
+  FlutterMetrics metrics;                     ///< every flutter crossing classified; the criterion speed
 };
 /// `min_frequency_hz`: flutter crossings at or below it are skipped (the Keldysh problem counts
-/// only oscillatory ones: > 0).
+/// only oscillatory ones: > 0). Throws ArgumentError for invalid `classes`.
 [[nodiscard]] CriticalCrossings critical_crossings(const FlutterResult& result,
-                                                   double min_frequency_hz = -std::numeric_limits<double>::infinity());
+                                                   double min_frequency_hz = -std::numeric_limits<double>::infinity(),
+                                                   const CrossingClassOptions& classes = {});
 
 /// The matched Mach: M = min(limit, V_f(M) / a) at one altitude, where V_f(M) is the flutter
 /// speed with Q(k) at Mach M. The first step is the fixed-point one (M1 = V_f(M0) / a); later

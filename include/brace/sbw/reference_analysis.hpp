@@ -29,10 +29,12 @@
 
 #include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/aeroelastic/trim.hpp"
 #include "brace/sbw/configuration.hpp"
 #include "brace/sbw/generator.hpp"
 #include "brace/structure/eigen_analysis.hpp"
+#include "brace/structure/mode_energy.hpp"
 
 namespace brace::sbw {
 
@@ -49,15 +51,18 @@ struct ReferenceOptions {
   /// per 0.005 of Mach (330.25 m/s at M 0.9413, 334.62 at 0.95, without P Kg), so rounding
   /// makes V_f(parameter) a staircase; keep 0 for response surfaces and sensitivities.
   double mach_quantum = 0.0;
-  double mach_limit = 0.95;                 ///< cap of the matched Mach (beyond it the linear DLM is not valid)
+  double mach_limit = 0.95;  ///< cap of the matched Mach (beyond it the linear DLM is not valid)
   /// Shared between runs (a study); empty: a cache local to the run (still shared by its cases).
   std::shared_ptr<aero::AicCache> aic_cache;
   bool run_trim = true;      ///< trim at the cruise condition (without it: no preload, no strut force)
   bool run_buckling = true;  ///< buckling factor of the trimmed forces (needs run_trim)
   bool run_flutter = true;   ///< modes are always computed; GAF + flutter only with this
-  bool k_method = true;                     ///< also solve with K (same Q)
-  bool cantilever = true;                   ///< also the strutless wing (modes and flutter)
-  void validate() const;                    ///< throws ArgumentError
+  bool k_method = true;      ///< also solve with K (same Q)
+  bool cantilever = true;    ///< also the strutless wing (modes and flutter)
+  /// Hard flutter versus hump, and the damping criterion (aeroelastic/flutter_metrics.hpp): the
+  /// flutter speed of a case is its first hard crossing; humps are listed beside it.
+  aeroelastic::CrossingClassOptions crossing_classes;
+  void validate() const;  ///< throws ArgumentError
 };
 
 /// One aeroelastic model: modes and flutter.
@@ -66,7 +71,7 @@ struct FlutterCase {
   structure::ModesResult modes;             ///< full DOFs, mass-normalised
   aeroelastic::FlutterResult pk, k;         ///< k: empty branches when not solved
   double mach = 0.0;                        ///< of Q(k)
-  std::optional<double> flutter_speed;      ///< lowest PK flutter crossing [m/s TAS]
+  std::optional<double> flutter_speed;      ///< lowest hard PK flutter crossing [m/s TAS]
   std::optional<double> flutter_frequency;  ///< [Hz]
   std::optional<double> divergence_speed;   ///< lowest PK divergence crossing [m/s]
   int flutter_branch = -1;                  ///< mode index the fluttering branch starts from
@@ -74,6 +79,14 @@ struct FlutterCase {
   int mach_iterations = 0;    ///< GAF evaluations of the matched-Mach loop
   /// (Mach of Q(k), V_f / a) of each evaluation of the matched-Mach loop, in order
   std::vector<std::pair<double, double>> mach_history;
+  /// Every PK flutter crossing of the last evaluation classified (hard / hump) and the speed
+  /// where the damping margin reaches ReferenceOptions::crossing_classes.criterion_damping.
+  aeroelastic::FlutterMetrics metrics;
+  /// Energy shares and names of `modes` (structure/mode_energy.hpp; components wing, strut,
+  /// offset beam).
+  std::vector<structure::ModeEnergy> mode_energy;
+  /// The Q(k) is valid at the flutter speed: the matched Mach was not capped (V_f / a <= limit).
+  [[nodiscard]] bool aero_valid() const { return !mach_limited; }
 };
 
 struct ReferenceResult {

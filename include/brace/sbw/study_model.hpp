@@ -36,12 +36,15 @@
 /// ribs, stringers or expansion space): our definition, the seed gives no full-fuel mass.
 ///
 /// Outputs (names as in the table; SI; speeds true airspeed [m/s]):
-///   <case>.flutter_speed       lowest PK flutter crossing [m/s]
+///   <case>.flutter_speed       lowest hard PK flutter crossing [m/s] (humps are not flutter:
+///                              aeroelastic/flutter_metrics.hpp)
 ///   <case>.flutter_frequency   [Hz]
 ///   <case>.flutter_mode        1-based mode the fluttering branch starts from
 ///   <case>.divergence_speed    lowest PK divergence crossing [m/s]
 ///   <case>.flutter_ratio       flutter_speed / V_ref (the seed's V_f / V_ref, Figs 2.12-2.15, 5.9-5.10)
 ///   <case>.mach                Mach of the case's Q(k)
+///   <case>.criterion_speed     lowest speed where a branch's g rises through -0.03 (MIL-A-8870C) [m/s]
+///   <case>.first_crossing_speed lowest PK flutter crossing of any class (a hump included) [m/s]
 ///   <case>.f<i>                natural frequency i (1-based) of the case's modes [Hz]
 /// with <case> one of with_pkg (modes of K + Kg(N_n), the seed's K - P Kg), without_pkg (K),
 /// cantilever (the strutless wing; needs the "cantilever" analysis), and

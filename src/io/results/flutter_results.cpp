@@ -20,7 +20,6 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 bool velocity_sweep(FlutterMethod m) { return m == FlutterMethod::kPK || m == FlutterMethod::kPRational; }
 
-
 // A table keyed by the sweep step (velocity or k) with one or two values per branch.
 CsvWriter wide_table(const FlutterResult& r, bool frequency) {
   const char* what = frequency ? "f_hz_branch" : "g_branch";
@@ -79,6 +78,47 @@ void vectors(std::ostringstream& os, const char* name, const std::vector<Eigen::
 }
 }  // namespace
 
+namespace {
+
+nlohmann::json crossing_json(const FlutterCrossing& x, int mode) {
+  return {{"kind", aeroelastic::to_string(x.kind)},
+          {"branch", x.branch + 1},
+          {"mode", mode},
+          {"velocity_m_s", x.velocity},
+          {"eas_m_s", x.eas},
+          {"density_kg_m3", x.density},
+          {"frequency_hz", x.frequency_hz},
+          {"reduced_frequency", x.reduced_frequency}};
+}
+
+void add_class(nlohmann::json& e, const aeroelastic::ClassifiedCrossing& c) {
+  e["class"] = aeroelastic::to_string(c.kind);
+  e["peak_damping_g"] = c.peak_damping;
+  e["peak_velocity_m_s"] = c.peak_velocity;
+  e["restabilises_at_m_s"] = c.restabilises_at ? nlohmann::json(*c.restabilises_at) : nlohmann::json();
+  e["rises_to_sweep_end"] = c.rises_to_sweep_end;
+  e["criterion_velocity_m_s"] = c.criterion_velocity ? nlohmann::json(*c.criterion_velocity) : nlohmann::json();
+  e["description"] = c.description;
+}
+
+}  // namespace
+
+nlohmann::json flutter_metrics_to_json(const aeroelastic::FlutterMetrics& m, const std::function<int(int)>& mode_of) {
+  nlohmann::json xs = nlohmann::json::array();
+  nlohmann::json first;
+  for (const auto& c : m.crossings) {
+    nlohmann::json e = crossing_json(c.crossing, mode_of(c.mode));
+    add_class(e, c);
+    if (first.is_null() && c.kind == aeroelastic::CrossingClass::kHard) first = e;
+    xs.push_back(e);
+  }
+  nlohmann::json crit{{"g", m.criterion_damping}};
+  crit["velocity_m_s"] = m.criterion_velocity ? nlohmann::json(*m.criterion_velocity) : nlohmann::json();
+  crit["branch"] = m.criterion_branch >= 0 ? nlohmann::json(m.criterion_branch + 1) : nlohmann::json();
+  crit["frequency_hz"] = m.criterion_velocity ? nlohmann::json(m.criterion_frequency_hz) : nlohmann::json();
+  return {{"crossings", xs}, {"first_hard_flutter", first}, {"damping_criterion", crit}};
+}
+
 nlohmann::json flutter_case_to_json(const FlutterCase& c) {
   const FlutterResult& r = c.result;
   auto mode_of = [&](int branch_mode) {
@@ -98,17 +138,18 @@ nlohmann::json flutter_case_to_json(const FlutterCase& c) {
                    {"report", r.report()},
                    {"notes", r.notes}};
   if (c.method == FlutterMethod::kPRational) j["rational_fit_error"] = r.rational_fit_error;
+  const aeroelastic::FlutterMetrics metrics = aeroelastic::classify_crossings(r);
   nlohmann::json xs = nlohmann::json::array();
-  for (const FlutterCrossing& x : r.crossings)
-    xs.push_back({{"kind", aeroelastic::to_string(x.kind)},
-                  {"branch", x.branch + 1},
-                  {"mode", mode_of(r.branches[static_cast<std::size_t>(x.branch)].mode)},
-                  {"velocity_m_s", x.velocity},
-                  {"eas_m_s", x.eas},
-                  {"density_kg_m3", x.density},
-                  {"frequency_hz", x.frequency_hz},
-                  {"reduced_frequency", x.reduced_frequency}});
+  for (const FlutterCrossing& x : r.crossings) {
+    nlohmann::json e = crossing_json(x, mode_of(r.branches[static_cast<std::size_t>(x.branch)].mode));
+    for (const auto& c : metrics.crossings)
+      if (c.crossing.branch == x.branch && c.crossing.velocity == x.velocity) add_class(e, c);
+    xs.push_back(e);
+  }
   j["crossings"] = xs;
+  const nlohmann::json m = flutter_metrics_to_json(metrics, mode_of);
+  j["first_hard_flutter"] = m["first_hard_flutter"];
+  j["damping_criterion"] = m["damping_criterion"];
   nlohmann::json bs = nlohmann::json::array();
   for (std::size_t b = 0; b < r.branches.size(); ++b) {
     const FlutterBranch& br = r.branches[b];

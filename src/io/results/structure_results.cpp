@@ -52,6 +52,8 @@ json modes_to_json(const structure::AssembledModel& model, const structure::Mode
   else
     j["preload"] = nullptr;
   json jm = json::array();
+  const std::vector<structure::ModeEnergy> energy =
+      r.shapes.rows() == model.n_full() ? structure::mode_energies(model, r) : std::vector<structure::ModeEnergy>{};
   for (Eigen::Index i = 0; i < r.frequency_hz.size(); ++i) {
     json m{{"mode", i + 1},
            {"frequency_hz", r.frequency_hz[i]},
@@ -59,6 +61,10 @@ json modes_to_json(const structure::AssembledModel& model, const structure::Mode
            {"generalized_mass", 1.0},
            {"generalized_stiffness", r.omega_squared[i]},
            {"rigid_body", static_cast<bool>(r.rigid_body[i])}};
+    if (static_cast<std::size_t>(i) < energy.size()) {
+      m["name"] = energy[static_cast<std::size_t>(i)].name;
+      m["energy"] = mode_energy_to_json(energy[static_cast<std::size_t>(i)]);
+    }
     if (shapes) {
       json s = json::array();
       for (std::size_t n = 0; n < model.model().nodes.size(); ++n)
@@ -70,6 +76,19 @@ json modes_to_json(const structure::AssembledModel& model, const structure::Mode
   j["modes"] = jm;
   j["max_residual"] = r.max_residual;
   return j;
+}
+
+json mode_energy_to_json(const structure::ModeEnergy& e) {
+  auto shares = [](const structure::EnergyShares& s) {
+    return json{{"axial", s.axial},
+                {"torsion", s.torsion},
+                {"vertical_bending", s.vertical_bending},
+                {"in_plane_bending", s.in_plane_bending},
+                {"other", s.other}};
+  };
+  json c = json::array();
+  for (const auto& x : e.components) c.push_back({{"name", x.name}, {"kinetic", x.kinetic}, {"strain", x.strain}});
+  return {{"kinetic", shares(e.kinetic)}, {"strain", shares(e.strain)}, {"components", c}};
 }
 
 json buckling_to_json(const std::string& load_case, const structure::BucklingResult& r,

@@ -4,3 +4,4 @@ brace_add_test(structure_assembly SOURCES test_assembly.cpp LIBS brace::structur
 brace_add_test(structure_analyses SOURCES test_analyses.cpp LIBS brace::structure LABELS unit)
 brace_add_test(structure_shell SOURCES test_shell.cpp LIBS brace::structure LABELS unit)
 brace_add_test(structure_material SOURCES test_material.cpp LIBS brace::structure LABELS unit)
+brace_add_test(structure_mode_energy SOURCES test_mode_energy.cpp LIBS brace::structure LABELS unit)

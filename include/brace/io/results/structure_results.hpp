@@ -10,6 +10,7 @@
 #include "brace/io/results/results.hpp"
 #include "brace/io/yaml/structure_yaml.hpp"
 #include "brace/structure/eigen_analysis.hpp"
+#include "brace/structure/mode_energy.hpp"
 #include "brace/structure/static_analysis.hpp"
 
 namespace brace::io {
@@ -20,12 +21,16 @@ namespace brace::io {
 [[nodiscard]] nlohmann::json static_to_json(const structure::AssembledModel& model, const std::string& load_case,
                                             const structure::StaticResult& r);
 /// {"status", "message", "method", "preload", "modes": [{"mode", "frequency_hz",
-///  "omega_squared", "generalized_mass", "rigid_body"}], "max_residual"}; with shapes=true each
-/// mode also carries "shape": [{"id", "components": [6]}].
+///  "omega_squared", "generalized_mass", "rigid_body", "name", "energy"}], "max_residual"}
+/// ("name" and "energy" of structure/mode_energy.hpp, as mode_energy_to_json); with shapes=true
+/// each mode also carries "shape": [{"id", "components": [6]}].
 [[nodiscard]] nlohmann::json modes_to_json(const structure::AssembledModel& model, const structure::ModesResult& r,
                                            const structure::ModesOptions& options, bool shapes);
 /// {"load_case", "status", "message", "form", "modes": [{"mode", "load_factor", "iterations",
 ///  "history": [...]}]}
+/// {"kinetic": {axial, torsion, vertical_bending, in_plane_bending, other}, "strain": {...},
+///  "components": [{"name", "kinetic", "strain"}]} (shares, sum 1).
+[[nodiscard]] nlohmann::json mode_energy_to_json(const structure::ModeEnergy& e);
 [[nodiscard]] nlohmann::json buckling_to_json(const std::string& load_case, const structure::BucklingResult& r,
                                               const structure::BucklingOptions& options);
 
