@@ -10,6 +10,7 @@ packages=(
   python3 python3-numpy python3-matplotlib python3-pytest python3-setuptools python3-pip pybind11-dev
   libopenmpi-dev openmpi-bin
   calculix-ccx
+  libceres-dev
 )
 missing=()
 for p in "${packages[@]}"; do

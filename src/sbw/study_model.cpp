@@ -334,6 +334,11 @@ bool StudyModel::needs_reference_speed(std::string_view name) const {
   return split_case(name).second == "flutter_ratio";
 }
 
+bool StudyModel::is_aeroelastic_output(std::string_view name) const {
+  const auto [c, q] = split_case(name);
+  return c >= 0 && !frequency_index(q).has_value();
+}
+
 void StudyModel::validate() const {
   options.validate();
   base.validate();

@@ -2,7 +2,8 @@
 # the strut-braced wing registers itself from sbw), samples, the point runner (threads; MPI ranks
 # when built with MPI), response surfaces, sensitivities, the FAR 25.335 / 25.629 envelope. Sources join the list as they land.
 set(_study_sources "")
-foreach(f model.cpp sampling.cpp study.cpp runner.cpp results.cpp response_surface.cpp sensitivity.cpp envelope.cpp)
+foreach(f model.cpp sampling.cpp study.cpp runner.cpp results.cpp response_surface.cpp sensitivity.cpp envelope.cpp
+          calibration.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND _study_sources ${f})
   endif()
@@ -11,7 +12,8 @@ if(_study_sources)
   brace_add_module(study
     SOURCES ${_study_sources}
     DEPENDS core geometry section structure aero aeroelastic
-    PUBLIC_LIBS Eigen3::Eigen OpenMP::OpenMP_CXX)
+    PUBLIC_LIBS Eigen3::Eigen OpenMP::OpenMP_CXX
+    PRIVATE_LIBS Ceres::ceres)
   # Points across MPI ranks (mpirun -n N brace study FILE): optional, OpenMPI from Debian.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi_runner.cpp)
     find_package(MPI COMPONENTS CXX)

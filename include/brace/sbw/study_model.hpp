@@ -138,6 +138,8 @@ class StudyModel final : public study::ParameterisedModel {
   void check_output(std::string_view name) const override { check_study_output(name); }
   [[nodiscard]] std::string unavailable(std::string_view name) const override;
   [[nodiscard]] bool needs_reference_speed(std::string_view name) const override;
+  /// The <case>.{flutter_*, divergence_speed, criterion_speed, first_crossing_speed, mach} outputs.
+  [[nodiscard]] bool is_aeroelastic_output(std::string_view name) const override;
   [[nodiscard]] std::vector<std::string> default_outputs(bool with_ratio) const override {
     return default_study_outputs(with_ratio, options.cantilever);
   }

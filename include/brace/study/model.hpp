@@ -63,6 +63,9 @@ class ParameterisedModel {
   [[nodiscard]] virtual std::string unavailable(std::string_view name) const = 0;
   /// True when output `name` is a ratio to the study's reference speed V_ref.
   [[nodiscard]] virtual bool needs_reference_speed(std::string_view name) const = 0;
+  /// True for an aeroelastic answer (a flutter or divergence speed, ...): never a calibration
+  /// target (calibration.hpp). The default: no output is.
+  [[nodiscard]] virtual bool is_aeroelastic_output(std::string_view /*name*/) const { return false; }
   /// The outputs recorded when a study names none (`with_ratio`: a V_ref exists).
   [[nodiscard]] virtual std::vector<std::string> default_outputs(bool with_ratio) const = 0;
   /// The output of the base point that gives V_ref when a study takes it from the base.
