@@ -4,8 +4,9 @@ configure_file(builtin_example.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/buil
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/strut_braced_wing_frame.yaml)
 
 add_executable(brace main.cpp cli_common.cpp cmd_run.cpp cmd_structure.cpp cmd_vlm.cpp cmd_unsteady.cpp cmd_flutter.cpp cmd_nastran.cpp cmd_export.cpp cmd_sbw.cpp)
-# Commands that land with their modules (cmd_study.cpp: `brace study`, cmd_envelope.cpp: `brace envelope`).
-foreach(cmd study envelope)
+# Commands that land with their modules (cmd_study.cpp: `brace study`, cmd_envelope.cpp: `brace envelope`,
+# cmd_calibrate.cpp: `brace calibrate`).
+foreach(cmd study envelope calibrate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_${cmd}.cpp AND TARGET brace_study)
     target_sources(brace PRIVATE cmd_${cmd}.cpp)
     string(TOUPPER ${cmd} _upper)

@@ -58,6 +58,7 @@ void register_export_nastran(CLI::App& app, int& exit_code);
 void register_sbw(CLI::App& app, int& exit_code);
 void register_study(CLI::App& app, int& exit_code);     // cmd_study.cpp (when built)
 void register_envelope(CLI::App& app, int& exit_code);  // cmd_envelope.cpp (when built)
+void register_calibrate(CLI::App& app, int& exit_code);  // cmd_calibrate.cpp (when built)
 }  // namespace brace::cli
 #include "brace/sbw/reference_analysis.hpp"
 namespace brace::cli {

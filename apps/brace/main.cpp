@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
 #ifdef BRACE_HAS_CMD_ENVELOPE
   register_envelope(app, exit_code);
 #endif
+#ifdef BRACE_HAS_CMD_CALIBRATE
+  register_calibrate(app, exit_code);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -123,6 +123,8 @@ void SbwConfiguration::validate() const {
           "must be 1 (the tip)");
   require(nonstructural_areal_density >= 0.0, "nonstructural_areal_density", nonstructural_areal_density,
           "must be >= 0 [kg/m^2]");
+  require(nonstructural_chord_position > 0.0 && nonstructural_chord_position < 1.0, "nonstructural_chord_position",
+          nonstructural_chord_position, "must be in (0, 1) (a fraction of the chord)");
   require(strut_nonstructural_mass_per_length >= 0.0, "strut_nonstructural_mass_per_length",
           strut_nonstructural_mass_per_length, "must be >= 0 [kg/m]");
   require(fuel_mass >= 0.0, "fuel_mass", fuel_mass, "must be >= 0 [kg]");

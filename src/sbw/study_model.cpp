@@ -1,6 +1,8 @@
 // The strut-braced wing as a study model: its parameters by name, its outputs (see study_model.hpp).
 #include "brace/sbw/study_model.hpp"
 
+#include "brace/sbw/buckling_study.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +65,14 @@ std::vector<Entry> make_entries() {
       {{"fuel.fraction", "1", "fuel_mass / fuel_capacity (1 = the spar-to-spar prism full at 800 kg/m^3)", K::kReal},
        [](PointSettings& s, double v) { s.config.fuel_mass = v * fuel_capacity(s.config); },
        always([](const PointSettings& s) { return s.config.fuel_mass / fuel_capacity(s.config); })});
+  real("wing.nonstructural_areal_density", "kg/m^2",
+       "non-structural wing mass per planform area (nonstructural_areal_density)",
+       &SbwConfiguration::nonstructural_areal_density);
+  real("wing.nonstructural_chord_position", "1",
+       "chord fraction where the non-structural wing mass is centred (nonstructural_chord_position)",
+       &SbwConfiguration::nonstructural_chord_position);
+  real("strut.nonstructural_mass_per_length", "kg/m", "non-structural strut mass (strut_nonstructural_mass_per_length)",
+       &SbwConfiguration::strut_nonstructural_mass_per_length);
   real("fuel.outboard_eta", "1", "fuel from the root to this y / (b/2) (fuel_outboard_eta)",
        &SbwConfiguration::fuel_outboard_eta);
   e.push_back({{"wing.elastic_axis_fraction", "1", "chord fraction of the wing's elastic axis (unset: shear centres)",
@@ -156,8 +166,8 @@ constexpr std::string_view kCases[] = {"with_pkg", "without_pkg", "cantilever"};
 constexpr std::string_view kCaseQuantities[] = {"flutter_speed",    "flutter_frequency",   "flutter_mode",
                                                 "divergence_speed", "flutter_ratio",       "mach",
                                                 "criterion_speed",  "first_crossing_speed"};
-constexpr std::string_view kGlobal[] = {"trim.alpha", "trim.strut_force", "trim.iterations", "buckling_factor",
-                                        "dive_speed"};
+constexpr std::string_view kGlobal[] = {"trim.alpha",      "trim.strut_force", "trim.iterations",
+                                        "buckling_factor", "dive_speed",       "buckling.strut_force_ratio"};
 
 std::string hex(double v) {
   char b[40];
@@ -220,7 +230,7 @@ void check_study_output(std::string_view name) {
   os << "; outputs are <case>.{flutter_speed, flutter_frequency, flutter_mode, divergence_speed, flutter_ratio, "
         "criterion_speed, first_crossing_speed, "
         "mach, f1, f2, ...} with <case> = with_pkg, without_pkg, cantilever, and trim.alpha, trim.strut_force, "
-        "trim.iterations, buckling_factor, dive_speed";
+        "trim.iterations, buckling_factor, dive_speed, buckling.strut_force_ratio";
   throw ArgumentError(os.str());
 }
 
@@ -360,7 +370,24 @@ study::ModelEvaluation StudyModel::evaluate(const std::vector<std::string>& name
   study::ModelEvaluation e;
   e.aic_hits = r.aic_hits;
   e.aic_misses = r.aic_misses;
-  for (const auto& o : outputs) e.outputs.push_back(extract_output(r, o, reference_speed));
+  std::optional<BucklingPoint> buckling;  // the seed's Sec. 3.9 safety factor, computed when asked
+  for (const auto& o : outputs) {
+    if (o != "buckling.strut_force_ratio") {
+      e.outputs.push_back(extract_output(r, o, reference_speed));
+      continue;
+    }
+    if (!buckling) {
+      BucklingStudyOptions bo;
+      bo.generator = s.options.generator;
+      buckling = wing_strut_buckling(s.config, true, bo);
+    }
+    study::OutputValue v;
+    if (buckling->status == Status::kSuccess)
+      v.value = buckling->ratio;
+    else
+      v.missing = o + ": " + std::string(brace::to_string(buckling->status)) + " (" + buckling->message + ")";
+    e.outputs.push_back(v);
+  }
   return e;
 }
 

@@ -34,6 +34,7 @@ void CalibrationOptions::validate() const {
 namespace {
 
 struct Context {
+  explicit Context(const ParameterisedModel& m) : model(m) {}
   const ParameterisedModel& model;
   std::vector<std::string> names, outputs;
   std::vector<double> lower, range, target, weight;
@@ -142,7 +143,7 @@ CalibrationResult calibrate(const ParameterisedModel& model, const std::vector<C
   const auto t0 = SteadyClock::now();
   if (parameters.empty()) throw ArgumentError("calibrate: no parameters");
   if (targets.empty()) throw ArgumentError("calibrate: no targets");
-  Context c{model};
+  Context c(model);
   c.step = options.step;
   c.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   for (const auto& p : parameters) {

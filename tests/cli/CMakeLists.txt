@@ -190,6 +190,16 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/brace/cmd_envelope.cpp)
                  ${BRACE_EXE} study ${EX}/studies/junction_sweep.yaml -o study-junction-sweep --quiet)
   brace_cli_test(study_rerun_kept_the_journal 0 "\"index\": ?16[,}]"
                  ${CMAKE_COMMAND} -E cat study-junction-sweep/journal.jsonl)
+  # brace calibrate (issue "the strut-braced wing answer"): a small fit, and its bad inputs
+  brace_cli_test(calibrate_small 0
+                 "calibration: success.*wing\\.skin_scale +1 +1\\.17.*with_pkg\\.f3 +3\\.6 .*results written to calibrate-small/: calibration\\.json calibrated\\.yaml"
+                 ${BRACE_EXE} calibrate ${CMAKE_CURRENT_SOURCE_DIR}/inputs/calibrate_small.yaml -o calibrate-small --quiet)
+  brace_cli_test(calibrate_flutter_target_refused 2
+                 "calibrate_flutter_target\\.yaml:6.*'with_pkg\\.flutter_speed' is an aeroelastic answer: never a calibration target"
+                 ${BRACE_EXE} calibrate ${CMAKE_CURRENT_SOURCE_DIR}/inputs/calibrate_flutter_target.yaml -o calibrate-bad --quiet)
+  brace_cli_test(calibrate_bad_parameters 2
+                 "calibrate_unknown_parameter\\.yaml:4.*unknown study parameter 'wing\\.skin_scael' \\(did you mean 'wing\\.skin_scale'\\?\\).*calibrate_unknown_parameter\\.yaml:5.*bounds: lower must be < upper"
+                 ${BRACE_EXE} calibrate ${CMAKE_CURRENT_SOURCE_DIR}/inputs/calibrate_unknown_parameter.yaml -o calibrate-bad --quiet)
   set_tests_properties(cli.study_rerun_refused PROPERTIES FIXTURES_REQUIRED study_junction_sweep)
   set_tests_properties(cli.study_rerun_kept_the_journal PROPERTIES FIXTURES_REQUIRED study_junction_sweep
                        DEPENDS cli.study_rerun_refused)

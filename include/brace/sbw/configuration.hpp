@@ -97,6 +97,11 @@ struct SbwConfiguration {
   /// Non-structural wing mass (secondary structure, systems) per unit planform area, spread
   /// uniformly over the chord [kg/m^2], >= 0.
   double nonstructural_areal_density = 0.0;
+  /// Where the non-structural wing mass is centred, as a fraction of the normal chord from the
+  /// leading edge, in (0, 1); 0.5 (default): spread uniformly over the chord. Its own polar
+  /// inertia stays m c^2 / 12 (a uniform spread), moved with it. An unpublished input of the
+  /// seed's aircraft that a calibration may identify (brace calibrate).
+  double nonstructural_chord_position = 0.5;
   double strut_nonstructural_mass_per_length = 0.0;  ///< [kg/m], >= 0
   double fuel_mass = 0.0;                   ///< in the half wing's box [kg], >= 0 (0 at the reference condition)
   double fuel_outboard_eta = 0.85;          ///< fuel from the root to this y / half_span, in (root, 1]

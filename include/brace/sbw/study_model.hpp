@@ -19,6 +19,9 @@
 ///   fuel.mass                        fuel_mass [kg] in the half wing's box
 ///   fuel.fraction                    fuel_mass / fuel_capacity(config) [-] (1.0 = full box, see below)
 ///   fuel.outboard_eta                fuel_outboard_eta [-]
+///   wing.nonstructural_areal_density nonstructural_areal_density [kg/m^2]
+///   wing.nonstructural_chord_position nonstructural_chord_position [-] (0.5: spread uniformly)
+///   strut.nonstructural_mass_per_length strut_nonstructural_mass_per_length [kg/m]
 ///   wing.elastic_axis_fraction       elastic_axis_fraction [-]
 ///   wing.skin_scale                  multiplies every wing skin thickness t_d [-]
 ///   flight.altitude                  analysis_altitude [m] (the flutter analysis; not the trim)
@@ -49,7 +52,9 @@
 /// with <case> one of with_pkg (modes of K + Kg(N_n), the seed's K - P Kg), without_pkg (K),
 /// cantilever (the strutless wing; needs the "cantilever" analysis), and
 ///   trim.alpha [rad], trim.strut_force [N, tension +], trim.iterations,
-///   buckling_factor (multiple of the trimmed internal forces), dive_speed [m/s TAS].
+///   buckling_factor (multiple of the trimmed internal forces), dive_speed [m/s TAS],
+///   buckling.strut_force_ratio (the seed's Sec. 3.9 safety factor: the strut force at buckling
+///   under a concentrated lift at the junction over P_s = 215,387 lbf; sbw/buckling_study.hpp).
 /// An output that does not exist at a point (no crossing in the velocity range, a stage that
 /// failed) is empty, never NaN; the point's status is then "partial" with the reason.
 /// V_ref from the base (a study's `reference: base`) is the base's with_pkg.flutter_speed.

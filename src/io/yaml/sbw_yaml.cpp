@@ -209,8 +209,10 @@ sbw::SbwConfiguration read_sbw_configuration(const YamlView& root, ErrorCollecto
     }
     r.quantity(*f, "diameter", D::kLength, c.fuselage_diameter);
   }
-  if (auto m = r.map(root, "masses", {"nonstructural_areal_density", "fuel", "point_masses"})) {
+  if (auto m = r.map(root, "masses",
+                     {"nonstructural_areal_density", "nonstructural_chord_position", "fuel", "point_masses"})) {
     r.number(*m, "nonstructural_areal_density", c.nonstructural_areal_density);
+    r.number(*m, "nonstructural_chord_position", c.nonstructural_chord_position);
     if (auto f = r.map(*m, "fuel", {"mass", "outboard_eta"})) {
       r.quantity(*f, "mass", D::kMass, c.fuel_mass);
       r.number(*f, "outboard_eta", c.fuel_outboard_eta);
@@ -339,6 +341,7 @@ std::string sbw_to_yaml(const sbw::SbwConfiguration& c) {
   o << "fuselage:\n  junction: {x: " << q(c.fuselage_junction_x, "m") << ", y: " << q(c.fuselage_junction_y, "m")
     << ", z: " << q(c.fuselage_junction_z, "m") << "}\n  diameter: " << q(c.fuselage_diameter, "m") << "\n";
   o << "masses:\n  nonstructural_areal_density: " << num(c.nonstructural_areal_density) << "   # [kg/m^2]\n"
+    << "  nonstructural_chord_position: " << num(c.nonstructural_chord_position) << "   # fraction of the chord\n"
     << "  fuel: {mass: " << q(c.fuel_mass, "kg") << ", outboard_eta: " << num(c.fuel_outboard_eta) << "}\n"
     << "  point_masses:" << (c.point_masses.empty() ? " []" : "") << "\n";
   for (const auto& p : c.point_masses) {

@@ -13,6 +13,9 @@ Dimension dimension_of(const std::string& unit) {
   if (unit == "m") return Dimension::kLength;
   if (unit == "kg") return Dimension::kMass;
   if (unit == "rad") return Dimension::kAngle;
+  if (unit == "kg/m") return Dimension::kMassPerLength;
+  if (unit == "Hz") return Dimension::kFrequency;
+  // "kg/m^2" (no dimension of its own: a bare SI number) and "1"
   return Dimension::kDimensionless;
 }
 
@@ -97,6 +100,28 @@ void located(const YamlView& v, ErrorCollector& errors, F f) {
   });
 }
 
+// `base:` of a study or calibration file: seed_reference, an inline configuration or a file.
+void read_base(const YamlView& root, const std::filesystem::path& base_dir, sbw::SbwConfiguration& base,
+               std::string& source, std::vector<std::filesystem::path>& files, ErrorCollector& errors) {
+  if (auto b = root.find("base")) {
+    if (b->is_map()) {
+      source = "inline";
+      base = read_sbw_configuration(*b, errors);
+    } else {
+      errors.capture([&] {
+        const auto text = b->as<std::string>();
+        if (text != "seed_reference") {
+          std::filesystem::path p(text);
+          if (p.is_relative()) p = base_dir / p;
+          source = p.string();
+          files.push_back(p);
+          base = read_sbw_yaml_file(p);
+        }
+      });
+    }
+  }
+}
+
 StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) {
   ErrorCollector errors;
   const YamlView root = doc.root();
@@ -114,24 +139,7 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
       if (v->as<int>() != 1) throw v->error("study format version " + v->as<std::string>() + " is not known (1)");
   });
   errors.capture([&] { s.name = root.optional<std::string>("name", "study"); });
-  // base
-  if (auto b = root.find("base")) {
-    if (b->is_map()) {
-      in.base_source = "inline";
-      base = read_sbw_configuration(*b, errors);
-    } else {
-      errors.capture([&] {
-        const auto text = b->as<std::string>();
-        if (text != "seed_reference") {
-          std::filesystem::path p(text);
-          if (p.is_relative()) p = base_dir / p;
-          in.base_source = p.string();
-          in.files.push_back(p);
-          base = read_sbw_yaml_file(p);
-        }
-      });
-    }
-  }
+  read_base(root, base_dir, base, in.base_source, in.files, errors);
   // analyses
   options.cantilever = false;
   options.k_method = false;
@@ -297,6 +305,96 @@ StudyInput read(const YamlDocument& doc, const std::filesystem::path& base_dir) 
   return in;
 }
 
+CalibrationInput read_calibration(const YamlDocument& doc, const std::filesystem::path& base_dir) {
+  ErrorCollector errors;
+  const YamlView root = doc.root();
+  root.check_keys({"brace_calibrate", "name", "description", "base", "options", "parameters", "targets", "solver"},
+                  errors);
+  CalibrationInput in;
+  errors.capture([&] {
+    if (auto v = root.find("brace_calibrate"))
+      if (v->as<int>() != 1) throw v->error("calibration format version " + v->as<std::string>() + " is not known (1)");
+  });
+  errors.capture([&] { in.name = root.optional<std::string>("name", "calibration"); });
+  auto model = std::make_shared<sbw::StudyModel>();
+  read_base(root, base_dir, model->base, in.base_source, in.files, errors);
+  // structural data only: trim (the preload), buckling and modes; never flutter
+  model->options.run_flutter = false;
+  model->options.cantilever = false;
+  model->options.k_method = false;
+  if (auto o = root.find("options")) read_options(*o, model->options, errors);
+  errors.capture([&] {
+    const YamlView p = root.at("parameters");
+    if (!p.is_map()) throw p.error("parameters: a map of name: {start, bounds: [lower, upper]}");
+    for (const auto& name : p.keys()) {
+      const YamlView v = p.at(name);
+      located(v, errors, [&] {
+        const study::ParameterInfo& info = study::find_parameter(model->parameters(), name);
+        v.check_keys({"start", "bounds"});
+        const Dimension d = dimension_of(info.unit);
+        study::CalibrationParameter c;
+        c.name = name;
+        const auto b = v.at("bounds").as_quantities(d);
+        if (b.size() != 2) throw v.at("bounds").error("bounds: expected [lower, upper]");
+        c.lower = b[0];
+        c.upper = b[1];
+        if (!(c.lower < c.upper)) throw v.at("bounds").error("bounds: lower must be < upper");
+        if (v.has("start")) {
+          c.start = v.at("start").as_quantity(d);
+        } else {
+          const auto base_value = model->base_value(name);
+          if (!base_value) throw v.error("'" + name + "' has no base value (derived): give start");
+          c.start = *base_value;
+        }
+        if (!(c.start >= c.lower && c.start <= c.upper))
+          throw v.error("start " + std::to_string(c.start) + " is outside the bounds");
+        in.parameters.push_back(c);
+      });
+    }
+  });
+  errors.capture([&] {
+    const YamlView t = root.at("targets");
+    for (const auto& e : t.elements()) {
+      located(e, errors, [&] {
+        e.check_keys({"output", "value", "weight", "source"});
+        study::CalibrationTarget c;
+        c.output = e.required<std::string>("output");
+        model->check_output(c.output);
+        if (model->is_aeroelastic_output(c.output))
+          throw e.at("output").error("'" + c.output +
+                                     "' is an aeroelastic answer: never a calibration target (calibrate to "
+                                     "frequencies or a buckling factor, predict the flutter speed)");
+        const bool frequency = c.output.find(".f") != std::string::npos;
+        c.value = e.at("value").as_quantity(frequency ? Dimension::kFrequency : Dimension::kDimensionless);
+        c.weight = e.optional<double>("weight", 1.0);
+        c.source = e.optional<std::string>("source", "");
+        if (!(c.weight > 0.0)) throw e.at("weight").error("weight must be > 0");
+        if (c.value == 0.0) throw e.at("value").error("a target value must be != 0 (the residual is relative)");
+        if (c.output == "buckling_factor" || c.output == "buckling.strut_force_ratio")
+          model->options.run_buckling = true;
+        in.targets.push_back(c);
+      });
+    }
+  });
+  if (auto z = root.find("solver")) {
+    z->check_keys({"max_iterations", "step", "identifiability_ratio", "threads"}, errors);
+    errors.capture([&] {
+      in.options.max_iterations = z->optional<int>("max_iterations", in.options.max_iterations);
+      in.options.step = z->optional<double>("step", in.options.step);
+      in.options.identifiability_ratio = z->optional<double>("identifiability_ratio", in.options.identifiability_ratio);
+      in.options.threads = z->optional<int>("threads", in.options.threads);
+      in.options.validate();
+    });
+  }
+  if (errors.empty())
+    located(root, errors, [&] {
+      model->validate();
+      if (in.targets.empty()) throw root.error("targets: none given");
+    });
+  errors.throw_if_any();
+  in.model = model;
+  return in;
+}
 }  // namespace
 
 StudyInput read_study_yaml_file(const std::filesystem::path& path) {
@@ -308,6 +406,17 @@ StudyInput read_study_yaml_file(const std::filesystem::path& path) {
 StudyInput read_study_yaml_string(std::string_view text, const std::string& display_name,
                                   const std::filesystem::path& base_dir) {
   return read(YamlDocument::load_string(text, display_name), base_dir);
+}
+
+CalibrationInput read_calibration_yaml_file(const std::filesystem::path& path) {
+  CalibrationInput in = read_calibration(YamlDocument::load_file(path), path.parent_path());
+  in.files.insert(in.files.begin(), path);
+  return in;
+}
+
+CalibrationInput read_calibration_yaml_string(std::string_view text, const std::string& display_name,
+                                              const std::filesystem::path& base_dir) {
+  return read_calibration(YamlDocument::load_string(text, display_name), base_dir);
 }
 
 }  // namespace brace::io

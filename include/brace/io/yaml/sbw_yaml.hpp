@@ -19,7 +19,8 @@
 ///           "size_reference"), box, area_ratios, material, offset_length, offset_stiffness_factor,
 ///           nonstructural_mass_per_length},
 ///   fuselage: {junction: {x, y, z}, diameter},
-///   masses: {nonstructural_areal_density (kg/m^2, a bare SI number), fuel: {mass, outboard_eta},
+///   masses: {nonstructural_areal_density (kg/m^2, a bare SI number), nonstructural_chord_position
+///            (fraction of the chord, 0.5 = spread uniformly), fuel: {mass, outboard_eta},
 ///            point_masses: [{name, eta, mass, offset: [x, y, z], inertia: [9 values, row-major]}]},
 ///   aircraft: {gross_weight (force), reference_area, cruise_mach, cruise_altitude, slack_load_factor},
 ///   analysis: {altitude, n_modes, structural_damping, compressive_force}.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "brace/sbw/study_model.hpp"
+#include "brace/study/calibration.hpp"
 #include "brace/study/sensitivity.hpp"
 #include "brace/study/study.hpp"
 
@@ -40,5 +41,25 @@ struct StudyInput {
 /// The same from text (`base_dir` resolves a relative base path).
 [[nodiscard]] StudyInput read_study_yaml_string(std::string_view text, const std::string& display_name,
                                                 const std::filesystem::path& base_dir = {});
+
+/// The calibration file of `brace calibrate FILE` (docs/calibration.md): a base strut-braced wing
+/// (as a study's `base`), the reference-analysis `options`, the parameters to identify
+/// ({name: {start, bounds: [lower, upper]}}, quantities with units; start defaults to the base's
+/// value), the targets ([{output, value, weight, source}]: frequencies in Hz, buckling factors;
+/// never a flutter output) and the `solver` settings (max_iterations, step,
+/// identifiability_ratio, threads). The model runs trim, modes and (when a buckling target asks)
+/// buckling; never flutter.
+struct CalibrationInput {
+  std::string name = "calibration";
+  std::shared_ptr<const sbw::StudyModel> model;
+  std::string base_source = "seed_reference";
+  std::vector<std::filesystem::path> files;  ///< the file and its base file (provenance)
+  std::vector<study::CalibrationParameter> parameters;
+  std::vector<study::CalibrationTarget> targets;
+  study::CalibrationOptions options;
+};
+[[nodiscard]] CalibrationInput read_calibration_yaml_file(const std::filesystem::path& path);
+[[nodiscard]] CalibrationInput read_calibration_yaml_string(std::string_view text, const std::string& display_name,
+                                                            const std::filesystem::path& base_dir = {});
 
 }  // namespace brace::io
