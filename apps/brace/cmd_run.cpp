@@ -10,9 +10,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "brace/core/error.hpp"
 #include "brace/core/timing.hpp"
-#include "brace/io/yaml/model_run.hpp"
 #include "brace/io/results/results.hpp"
+#include "brace/io/units.hpp"
+#include "brace/io/yaml/model_run.hpp"
 #if __has_include("brace/io/yaml/sbw_yaml.hpp")
 #include "brace/io/yaml/sbw_yaml.hpp"
 #define BRACE_RUN_HAS_SBW_YAML 1
@@ -58,26 +60,43 @@ void register_run(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("run", "run the analyses of a model (default: the built-in reference case)");
   auto model = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("brace-results");
-  sub->add_option("model", *model,
-                  "model file (YAML): a structural model, or a strut-braced-wing configuration (keys base, wing, strut, "
-                  "... of docs/studies.md: the reference analysis on that aircraft); omitted: the strut-braced wing "
-                  "reference analysis on the built-in aircraft (seed Table 2.1; the same as brace sbw -o DIR)")
+  sub->add_option(
+         "model", *model,
+         "model file (YAML): a structural model, or a strut-braced-wing configuration (keys base, wing, strut, "
+         "... of docs/studies.md: the reference analysis on that aircraft); omitted: the strut-braced wing "
+         "reference analysis on the built-in aircraft (seed Table 2.1; the same as brace sbw -o DIR)")
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", *out, "results folder (created if needed)");
-  sub->callback([model, out, &exit_code] {
+  auto target = std::make_shared<std::string>();
+  sub->add_option("--strut-force-target", *target,
+                  "strut-braced wing: trim with this 1 g strut force (e.g. '215387 lbf'; a bare number is N) "
+                  "instead of the slack load factor; the implied slack load factor is reported");
+  sub->callback([model, out, target, &exit_code] {
     check_output_folder(*out, "brace run");  // before any computation (issue 19 item 5)
+    // Beside the seed's procedure (slack load factor 0.8), the trim with the seed's P_s = 215,387
+    // lbf, the MDO's design strut force (ERRATA; decision 1 of the strut-braced wing issue).
+    sbw::ReferenceOptions ro;
+    ro.strut_force_variant = 215387.0 * sbw::kPoundForce;
+    auto with_target = [&](sbw::SbwConfiguration c) {
+      if (!target->empty())
+        c.strut_force_target =
+            io::parse_quantity(*target, io::Dimension::kForce, brace::SourceLocation{"", 0, 0, "--strut-force-target"});
+      return c;
+    };
     if (model->empty()) {
       // The main job: the strut-braced wing reference analysis on the built-in aircraft.
-      exit_code = run_sbw_reference(sbw::SbwConfiguration::seed_reference(), sbw::ReferenceOptions{}, *out, true);
+      exit_code = run_sbw_reference(with_target(sbw::SbwConfiguration::seed_reference()), ro, *out, true);
       return;
     }
 #ifdef BRACE_RUN_HAS_SBW_YAML
     if (is_sbw_file(*model)) {
       // the reference analysis of issue "the strut-braced wing" on this aircraft
-      exit_code = run_sbw_reference(io::read_sbw_yaml_file(*model), sbw::ReferenceOptions{}, *out, true, *model);
+      exit_code = run_sbw_reference(with_target(io::read_sbw_yaml_file(*model)), ro, *out, true, *model);
       return;
     }
 #endif
+    if (!target->empty())
+      throw ArgumentError("brace run: --strut-force-target applies to a strut-braced wing, not to '" + *model + "'");
     const io::StructureInput in = load_model(*model);
     const io::AeroInput aero_in = load_aero(*model);
     std::cout << fmt::format("brace run: {}\n  model: {}\n", in.name.empty() ? "(unnamed)" : in.name, in.source);

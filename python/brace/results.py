@@ -271,6 +271,8 @@ class TrimResult:
     panel_normal_force: np.ndarray = _empty()
     residual_history: np.ndarray = _empty()
     iterations: int = 0
+    implied_slack_load_factor: float = 0.0            #: the SLF the gap implies (negative: pre-tension)
+    target_iterations: int = 0                        #: trims of a strut-force-target search
     report: str = ""
 
 
@@ -426,6 +428,8 @@ class SbwReferenceResult:
     wing_nodes: List[int] = field(default_factory=list)
     strut_nodes: List[int] = field(default_factory=list)
     trim: TrimResult = field(default_factory=TrimResult)
+    variant_trim: Optional[TrimResult] = None         #: with ReferenceOptions.strut_force_variant
+    variant_force: float = 0.0                        #: its 1 g strut force [N]
     trim_velocity: float = 0.0
     trim_density: float = 0.0
     buckling_status: str = "success"

@@ -130,6 +130,7 @@ py::object to_py(const aeroelastic::TrimResult& r) {
   d["strut_force"] = r.strut_force, d["strut_engaged"] = r.strut_engaged, d["strut_gap"] = r.strut_gap;
   d["panel_normal_force"] = r.panel_normal_force, d["residual_history"] = vec(r.residual_history);
   d["iterations"] = r.iterations;
+  d["implied_slack_load_factor"] = r.implied_slack_load_factor, d["target_iterations"] = r.target_iterations;
   d["report"] = r.report();
   return make("TrimResult", d);
 }
@@ -275,8 +276,9 @@ void bind_aeroelastic(py::module_& m) {
         po.attr("integrals") = integrals;
         o = po.cast<aero::DlmOptions>();
         aeroelastic::GafOptions go;  // the chain's Q(k) step (aeroelastic/flutter_chain.hpp)
-        go.aero.method = o.approximation == aero::DlmOptions::Approximation::kQuartic ? aero::UnsteadyMethod::kDlmQuartic
-                                                                                      : aero::UnsteadyMethod::kDlm;
+        go.aero.method = o.approximation == aero::DlmOptions::Approximation::kQuartic
+                             ? aero::UnsteadyMethod::kDlmQuartic
+                             : aero::UnsteadyMethod::kDlm;
         go.aero.reference_semichord = b;
         go.aero.integrals = o.integrals;
         go.reduced_frequencies = ks;
@@ -381,6 +383,8 @@ void bind_aeroelastic(py::module_& m) {
           },
           "element ids of the strut")
       .rw("slack_load_factor", &TrimOptions::slack_load_factor)
+      .rw("strut_force_target", &TrimOptions::strut_force_target,
+          "1 g strut force [N] the gap is solved for (None: from slack_load_factor)")
       .rw("geometric_stiffness", &TrimOptions::geometric_stiffness)
       .rw("max_iterations", &TrimOptions::max_iterations)
       .rw("tolerance", &TrimOptions::tolerance)

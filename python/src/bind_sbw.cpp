@@ -187,6 +187,8 @@ void bind_sbw(py::module_& m) {
       .rw("cruise_mach", &C::cruise_mach)
       .rw("cruise_altitude", &C::cruise_altitude, "[m]")
       .rw("slack_load_factor", &C::slack_load_factor)
+      .rw("strut_force_target", &C::strut_force_target,
+          "1 g strut force the trim solves the gap for [N]; None: the slack load factor")
       .rw("analysis_altitude", &C::analysis_altitude, "[m]")
       .rw("n_modes", &C::n_modes)
       .rw("structural_damping", &C::structural_damping)
@@ -232,6 +234,7 @@ void bind_sbw(py::module_& m) {
       .rw("mach_iterations", &ReferenceOptions::mach_iterations)
       .rw("k_method", &ReferenceOptions::k_method, "also solve with K")
       .rw("cantilever", &ReferenceOptions::cantilever, "also the strutless wing")
+      .rw("strut_force_variant", &ReferenceOptions::strut_force_variant, "also trim with this 1 g strut force [N]")
       .rw("run_trim", &ReferenceOptions::run_trim, "trim at cruise (without it: no preload, no strut force)")
       .rw("run_buckling", &ReferenceOptions::run_buckling, "buckling factor of the trimmed forces")
       .rw("run_flutter", &ReferenceOptions::run_flutter, "GAF + flutter (modes are always computed)")
@@ -276,6 +279,8 @@ void bind_sbw(py::module_& m) {
         d["wing_nodes"] = ids(r.model.wing_nodes);
         d["strut_nodes"] = ids(r.model.strut_nodes);
         d["trim"] = to_py(r.trim);
+        d["variant_trim"] = r.variant_trim ? to_py(*r.variant_trim) : py::object(py::none());
+        d["variant_force"] = r.variant_force;
         d["trim_velocity"] = r.trim_velocity, d["trim_density"] = r.trim_density;
         d["buckling_status"] = status_name(r.buckling_status);
         d["buckling_factor"] = r.buckling_factor;

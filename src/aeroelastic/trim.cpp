@@ -138,6 +138,12 @@ void TrimOptions::validate() const {
   if (max_iterations < 1) throw ArgumentError("TrimOptions.max_iterations must be >= 1");
   if (!(tolerance > 0.0)) throw ArgumentError("TrimOptions.tolerance must be > 0");
   if (!std::isfinite(slack_load_factor)) throw ArgumentError("TrimOptions.slack_load_factor must be finite");
+  if (strut_force_target && !(*strut_force_target > 0.0 && std::isfinite(*strut_force_target)))
+    throw ArgumentError("TrimOptions.strut_force_target must be > 0 [N] (a tension)");
+  if (strut_force_target && strut_elements.empty())
+    throw ArgumentError("TrimOptions.strut_force_target needs a strut (strut_elements is empty)");
+  if (strut_force_target && !(load_factor > 0.0))
+    throw ArgumentError("TrimOptions.strut_force_target needs load_factor > 0");
 }
 
 std::string TrimResult::report() const {
@@ -282,7 +288,8 @@ TrimResult solve_trim(const structure::AssembledModel& am, const aero::VortexLat
       for (std::size_t e = 0; e < am.elements().size(); ++e) {
         if (!is_strut[e]) continue;
         const auto& el = am.elements()[e];
-        const Eigen::Matrix<double, 12, 1> fe = el.to_local.transpose() * (axial_part(el.k_local) * gap_local(e, delta0));
+        const Eigen::Matrix<double, 12, 1> fe =
+            el.to_local.transpose() * (axial_part(el.k_local) * gap_local(e, delta0));
         f_gap.segment<6>(6 * el.node_a) += fe.head<6>();
         f_gap.segment<6>(6 * el.node_b) += fe.tail<6>();
       }
@@ -393,7 +400,43 @@ TrimResult solve_trim(const structure::AssembledModel& am, const aero::VortexLat
   bool engaged = has_strut && o.load_factor > o.slack_load_factor && o.load_factor > 0.0;
   State s;
   std::string slf_note;  // why the gap is not converged, if it is not
-  if (engaged) {
+  r.implied_slack_load_factor = o.slack_load_factor;
+  if (has_strut && o.strut_force_target) {
+    // the gap that gives the target force: secant on F(delta0), from the gaps of SLF 0 and 0.5 n
+    const State s0 = solve_state(0.0, false, 0.0), sn = solve_state(o.load_factor, false, 0.0);
+    if (!s0.ok || !sn.ok) {
+      r.status = Status::kSingular;
+      r.message = "the strutless states of the strut-force target: " + (s0.ok ? sn.message : s0.message);
+      return r;
+    }
+    const double d0 = strut_elongation(s0.x_full), dn = strut_elongation(sn.x_full);
+    const double target = *o.strut_force_target;
+    double a = d0, b = 0.5 * (d0 + dn);
+    State sa = solve_state(o.load_factor, true, a), sb = solve_state(o.load_factor, true, b);
+    int trims = 4;
+    for (; sa.ok && sb.ok && trims < 24; ++trims) {
+      const double fa = strut_force(sa) - target, fb = strut_force(sb) - target;
+      if (std::abs(fb) <= 1e-6 * target || fa == fb) break;
+      const double c = b - fb * (b - a) / (fb - fa);
+      a = b;
+      sa = std::move(sb);
+      b = c;
+      sb = solve_state(o.load_factor, true, b);
+    }
+    if (!sa.ok || !sb.ok) {
+      r.status = Status::kSingular;
+      r.message = "strut-force target: " + (sa.ok ? sb.message : sa.message);
+      return r;
+    }
+    delta0 = b;
+    s = std::move(sb);
+    engaged = true;
+    r.target_iterations = trims;
+    r.implied_slack_load_factor = dn != d0 ? o.load_factor * (delta0 - d0) / (dn - d0) : 0.0;
+    if (std::abs(strut_force(s) - target) > 1e-6 * target)
+      slf_note = "strut-force target not met to 1e-6 after " + std::to_string(trims) + " trims (force " +
+                 std::to_string(strut_force(s)) + " N)";
+  } else if (engaged) {
     const State at_slf = solve_state(o.slack_load_factor, false, 0.0);
     if (!at_slf.ok) {
       r.status = Status::kSingular;

@@ -143,6 +143,9 @@ void SbwConfiguration::validate() const {
   require(cruise_altitude >= -500.0 && cruise_altitude <= 20000.0, "cruise_altitude", cruise_altitude,
           "must be in the standard atmosphere's range [-500, 20000] m");
   require(slack_load_factor >= 0.0, "slack_load_factor", slack_load_factor, "must be >= 0");
+  if (strut_force_target)
+    require(*strut_force_target > 0.0 && std::isfinite(*strut_force_target), "strut_force_target",
+            *strut_force_target, "must be > 0 [N] (a tension)");
   require(analysis_altitude >= -500.0 && analysis_altitude <= 20000.0, "analysis_altitude", analysis_altitude,
           "must be in [-500, 20000] m");
   require(n_modes >= 1, "n_modes", n_modes, "must be >= 1");

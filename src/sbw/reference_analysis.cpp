@@ -230,8 +230,14 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
     to.half_model = true;
     to.strut_elements = r.model.strut_elements;
     to.slack_load_factor = config.slack_load_factor;
+    to.strut_force_target = config.strut_force_target;
     to.geometric_stiffness = config.compressive_force;
     r.trim = aeroelastic::solve_trim(am, vlm, transfer, to);
+    if (options.strut_force_variant && !r.model.strut_elements.empty()) {
+      to.strut_force_target = options.strut_force_variant;
+      r.variant_force = *options.strut_force_variant;
+      r.variant_trim = aeroelastic::solve_trim(am, vlm, transfer, to);
+    }
   }
   r.seconds.emplace_back("trim", seconds_since(t0));
   say("trim: " + r.trim.report());
@@ -322,8 +328,18 @@ std::string ReferenceResult::report() const {
      << model.mesh.n_panel() << " boxes; half-model mass " << model.total_mass() << " kg\n";
   os << "  trim at n = " << (trim.lift > 0.0 ? trim.lift / model.half_weight : 0.0) << " (V = " << trim_velocity
      << " m/s, rho = " << trim_density << " kg/m^3): " << trim.report() << "\n";
-  os << "  strut force " << trim.strut_force << " N (" << trim.strut_force / 4.4482216152605 << " lbf; seed Table 2.1: "
-     << "215387 lbf)\n";
+  constexpr double kLbf = 4.4482216152605;
+  os << "  strut force " << trim.strut_force << " N (" << trim.strut_force / kLbf << " lbf"
+     << (trim.strut_force > 0.0 && trim.strut_gap != 0.0 ? ", engagement gap " + format_g(trim.strut_gap, 6) + " m"
+                                                         : std::string())
+     << ", slack load factor " << trim.implied_slack_load_factor
+     << "; the seed's P_s, Table 2.1: 215387 lbf, is the MDO's design value)\n";
+  if (variant_trim)
+    os << "  with the strut force P = " << variant_force << " N (" << variant_force / kLbf
+       << " lbf) at 1 g: engagement gap " << variant_trim->strut_gap << " m, implied slack load factor "
+       << variant_trim->implied_slack_load_factor
+       << (variant_trim->implied_slack_load_factor < 0.0 ? " (a pre-tension)" : "") << ", alpha "
+       << variant_trim->alpha * 180.0 / 3.14159265358979323846 << " deg [" << to_string(variant_trim->status) << "]\n";
   if (buckling_status == Status::kSuccess)
     os << "  buckling: the trimmed internal forces x " << buckling_factor << "\n";
   else

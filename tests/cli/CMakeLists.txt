@@ -23,7 +23,10 @@ brace_cli_test(unknown_option 1 "" ${BRACE_EXE} modes ${IN}/tapered_cantilever.y
 brace_cli_test(missing_file 1 "does not exist|File does not exist" ${BRACE_EXE} check no_such_model.yaml)
 
 # the main job on the built-in reference case and on the example file
-brace_cli_test(run_builtin 0 "strut-braced wing reference analysis.*strut force.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*results written to builtin-results/: results\\.json spanload\\.csv wing_internal_forces\\.csv flutter\\.json modes\\.vtk modes_preloaded\\.vtk flutter_summary\\.csv" ${BRACE_EXE} run -o builtin-results)
+brace_cli_test(run_builtin 0 "strut-braced wing reference analysis.*strut force.*with the strut force P = [0-9.e+]+ N \\(215387 lbf\\) at 1 g: engagement gap [0-9.e+-]+ m, implied slack load factor [0-9.e+-]+.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*results written to builtin-results/: results\\.json spanload\\.csv wing_internal_forces\\.csv flutter\\.json modes\\.vtk modes_preloaded\\.vtk flutter_summary\\.csv" ${BRACE_EXE} run -o builtin-results)
+# a strut-force target that is not a force is an error naming the option, before any computation
+brace_cli_test(run_strut_force_target_not_a_force 2 "--strut-force-target.*unit 'm' is a length but this key expects a force"
+               ${BRACE_EXE} run --strut-force-target "12 m" -o run-bad-target)
 # brace run on a strut-braced-wing configuration file (io/yaml/sbw_yaml.hpp), and its errors
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/yaml/sbw_yaml.cpp)
   brace_cli_test(run_sbw_yaml 0 "strut-braced wing reference analysis.*with P Kg: .*(PK flutter \\(hard\\) [0-9.]+ m/s|no hard PK flutter up to [0-9.]+ m/s).*results written to sbw-yaml-results/"

@@ -113,6 +113,10 @@ struct SbwConfiguration {
   double cruise_mach = 0.0;        ///< in (0, 1)
   double cruise_altitude = 0.0;    ///< [m] (our choice: the seed gives none; V_C follows from it)
   double slack_load_factor = 0.8;  ///< SLF of the strut (seed Sec. 5.4), >= 0
+  /// Given: the trim solves the strut's engagement gap for this 1 g strut force [N, tension]
+  /// instead of taking it from slack_load_factor (aeroelastic/trim.hpp), and reports the slack
+  /// load factor it implies (negative: a pre-tension). Empty (default): the seed's procedure.
+  std::optional<double> strut_force_target;
 
   // --- reference condition of the aeroelastic analysis (seed Sec. 2.4 / 5.6) ---------------
   double analysis_altitude = 0.0;   ///< [m] (sea level)

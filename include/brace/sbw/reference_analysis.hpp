@@ -62,6 +62,10 @@ struct ReferenceOptions {
   /// Hard flutter versus hump, and the damping criterion (aeroelastic/flutter_metrics.hpp): the
   /// flutter speed of a case is its first hard crossing; humps are listed beside it.
   aeroelastic::CrossingClassOptions crossing_classes;
+  /// Also trim with this 1 g strut force [N] (decision 1 of the strut-braced wing issue: the
+  /// seed's P_s = 215,387 lbf is the MDO's design value, not a trim output): the gap and the
+  /// slack load factor that deliver it are reported beside the seed's procedure. Empty: no.
+  std::optional<double> strut_force_variant;
   void validate() const;  ///< throws ArgumentError
 };
 
@@ -90,8 +94,11 @@ struct FlutterCase {
 };
 
 struct ReferenceResult {
-  SbwModel model;                                  ///< with the strut
-  aeroelastic::TrimResult trim;                    ///< at the load factor, cruise condition
+  SbwModel model;                ///< with the strut
+  aeroelastic::TrimResult trim;  ///< at the load factor, cruise condition
+  /// ReferenceOptions::strut_force_variant: the trim with that 1 g strut force (gap solved)
+  std::optional<aeroelastic::TrimResult> variant_trim;
+  double variant_force = 0.0;                      ///< the variant's target [N]
   double trim_velocity = 0.0, trim_density = 0.0;  ///< cruise TAS [m/s], density [kg/m^3]
   Status buckling_status = Status::kSuccess;
   double buckling_factor = 0.0;  ///< multiple of the trimmed internal forces at buckling

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "brace/core/error.hpp"
-#include "brace/section/hexagonal_box.hpp"
 #include "brace/core/text.hpp"
+#include "brace/section/hexagonal_box.hpp"
 
 namespace brace::io {
 
@@ -244,12 +244,21 @@ sbw::SbwConfiguration read_sbw_configuration(const YamlView& root, ErrorCollecto
     });
   }
   if (auto a = r.map(root, "aircraft",
-                     {"gross_weight", "reference_area", "cruise_mach", "cruise_altitude", "slack_load_factor"})) {
+                     {"gross_weight", "reference_area", "cruise_mach", "cruise_altitude", "slack_load_factor",
+                      "strut_force_target"})) {
     r.quantity(*a, "gross_weight", D::kForce, c.gross_weight);
     r.quantity(*a, "reference_area", D::kArea, c.reference_area);
     r.number(*a, "cruise_mach", c.cruise_mach);
     r.quantity(*a, "cruise_altitude", D::kLength, c.cruise_altitude);
     r.number(*a, "slack_load_factor", c.slack_load_factor);
+    errors.capture([&] {
+      auto t = a->find("strut_force_target");
+      if (!t) return;
+      if (t->is_scalar() && t->as<std::string>() == "none")
+        c.strut_force_target.reset();
+      else
+        c.strut_force_target = t->as_quantity(D::kForce);
+    });
   }
   if (auto a = r.map(root, "analysis", {"altitude", "n_modes", "structural_damping", "compressive_force"})) {
     r.quantity(*a, "altitude", D::kLength, c.analysis_altitude);
@@ -352,7 +361,9 @@ std::string sbw_to_yaml(const sbw::SbwConfiguration& c) {
   }
   o << "aircraft:\n  gross_weight: " << q(c.gross_weight, "N") << "\n  reference_area: " << q(c.reference_area, "m^2")
     << "\n  cruise_mach: " << num(c.cruise_mach) << "\n  cruise_altitude: " << q(c.cruise_altitude, "m")
-    << "\n  slack_load_factor: " << num(c.slack_load_factor) << "\n";
+    << "\n  slack_load_factor: " << num(c.slack_load_factor)
+    << "\n  strut_force_target: " << (c.strut_force_target ? q(*c.strut_force_target, "N") : std::string("none"))
+    << "\n";
   o << "analysis:\n  altitude: " << q(c.analysis_altitude, "m") << "\n  n_modes: " << c.n_modes
     << "\n  structural_damping: " << num(c.structural_damping)
     << "\n  compressive_force: " << (c.compressive_force ? "true" : "false") << "\n";

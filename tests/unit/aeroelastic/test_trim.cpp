@@ -215,3 +215,43 @@ TEST(Trim, BadOptionsAreErrors) {
   o.strut_elements = {structure::ElementId{999}};
   EXPECT_THROW((void)aeroelastic::solve_trim(s.am, s.vlm, s.tr, o), ArgumentError);
 }
+
+TEST(Trim, AStrutForceTargetIsMetAndImpliesTheSlackLoadFactor) {
+  // Linear (no P Kg): F(n = 1) = N' (1 - SLF), so the law F(1, SLF 0.8) = 0.2 F(1, SLF 0) holds
+  // to round-off, and the target F(1, SLF 0.8) must give back the gap of SLF 0.8 and imply 0.8.
+  const TrimCase s = make_case(true);
+  auto o = options(1.0, true);
+  o.geometric_stiffness = false;
+  const auto r08 = aeroelastic::solve_trim(s.am, s.vlm, s.tr, o);
+  o.slack_load_factor = 0.0;
+  const auto r0 = aeroelastic::solve_trim(s.am, s.vlm, s.tr, o);
+  ASSERT_TRUE(r08.strut_engaged && r0.strut_engaged);
+  std::printf("F(1 g, SLF 0.8) = %.9g N, F(1 g, SLF 0) = %.9g N, ratio %.12f (law: 0.2)\n", r08.strut_force,
+              r0.strut_force, r08.strut_force / r0.strut_force);
+  EXPECT_NEAR(r08.strut_force / r0.strut_force, 0.2, 1e-9);
+  o.slack_load_factor = 0.3;  // unused with a target
+  o.strut_force_target = r08.strut_force;
+  const auto t = aeroelastic::solve_trim(s.am, s.vlm, s.tr, o);
+  std::printf("target %.9g N: force %.9g N, gap %.9e m (SLF 0.8: %.9e m), implied SLF %.12f, %d trims\n",
+              *o.strut_force_target, t.strut_force, t.strut_gap, r08.strut_gap, t.implied_slack_load_factor,
+              t.target_iterations);
+  ASSERT_EQ(t.status, Status::kSuccess) << t.message;
+  EXPECT_NEAR(t.strut_force, r08.strut_force, 1e-6 * r08.strut_force);
+  EXPECT_NEAR(t.implied_slack_load_factor, 0.8, 1e-6);
+  EXPECT_NEAR(t.strut_gap, r08.strut_gap, 1e-6 * std::abs(r08.strut_gap));
+  // A target above F(1, SLF 0) needs a pre-tension: a negative implied slack load factor.
+  o.strut_force_target = 1.5 * r0.strut_force;
+  const auto p = aeroelastic::solve_trim(s.am, s.vlm, s.tr, o);
+  std::printf("target 1.5 F(SLF 0): force %.9g N, implied SLF %.9f\n", p.strut_force, p.implied_slack_load_factor);
+  EXPECT_NEAR(p.strut_force, 1.5 * r0.strut_force, 1e-6 * r0.strut_force);
+  EXPECT_NEAR(p.implied_slack_load_factor, -0.5, 1e-6);
+  // With P Kg the force is no longer affine in the gap; the target is still met (issue: 0.5 %).
+  o.geometric_stiffness = true;
+  o.strut_force_target = r08.strut_force;
+  const auto g = aeroelastic::solve_trim(s.am, s.vlm, s.tr, o);
+  std::printf("with P Kg: force %.9g N (target %.9g), implied SLF %.9f, %d trims\n", g.strut_force,
+              *o.strut_force_target, g.implied_slack_load_factor, g.target_iterations);
+  EXPECT_NEAR(g.strut_force, r08.strut_force, 5e-3 * r08.strut_force);
+  o.strut_force_target = -1.0;
+  EXPECT_THROW((void)aeroelastic::solve_trim(s.am, s.vlm, s.tr, o), ArgumentError);
+}

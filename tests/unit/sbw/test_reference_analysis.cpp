@@ -7,14 +7,14 @@
 #include <cstdio>
 #include <memory>
 
-#include "brace/core/error.hpp"
 #include "brace/aero/doublet_lattice.hpp"
 #include "brace/aero/vortex_lattice.hpp"
 #include "brace/aeroelastic/atmosphere.hpp"
 #include "brace/aeroelastic/spline.hpp"
 #include "brace/aeroelastic/trim.hpp"
-#include "brace/structure/assembly.hpp"
+#include "brace/core/error.hpp"
 #include "brace/sbw/reference_analysis.hpp"
+#include "brace/structure/assembly.hpp"
 #include "support/sbw_coarse.hpp"
 
 namespace {
@@ -63,6 +63,35 @@ TEST(ReferenceAnalysis, BelowTheSlackLoadFactorTheStrutCarriesNothing) {
   EXPECT_EQ(r.trim.status, brace::Status::kSuccess) << r.trim.message;
 }
 
+TEST(ReferenceAnalysis, TheStrutForceLawsOfTheSlackLoadFactorAndTheTarget) {
+  // Decision 1 of the strut-braced wing issue: F(1 g, SLF 0.8) = 0.2 F(1 g, SLF 0) within 3 %
+  // (exact for a linear strut without P Kg; P Kg and the aerodynamic coupling move it), and a
+  // strut-force target (the seed's P_s = 215,387 lbf) met within 0.5 %, with its implied SLF.
+  ReferenceOptions o = coarse();
+  o.run_flutter = false;
+  o.run_buckling = false;
+  o.cantilever = false;
+  SbwConfiguration c = SbwConfiguration::seed_reference();
+  const ReferenceResult r08 = run_reference_analysis(c, o);
+  c.slack_load_factor = 0.0;
+  const ReferenceResult r0 = run_reference_analysis(c, o);
+  const double ratio = r08.trim.strut_force / r0.trim.strut_force;
+  std::printf("F(1 g, SLF 0.8) = %.9g N, F(1 g, SLF 0) = %.9g N, ratio %.6f (law 0.2 within 3 %%)\n",
+              r08.trim.strut_force, r0.trim.strut_force, ratio);
+  EXPECT_NEAR(ratio, 0.2, 0.03 * 0.2);
+  c.slack_load_factor = 0.8;
+  c.strut_force_target = 215387.0 * kPoundForce;
+  const ReferenceResult t = run_reference_analysis(c, o);
+  std::printf("target %.9g N: trimmed %.9g N, implied slack load factor %.6f, gap %.6g m [%s]\n", *c.strut_force_target,
+              t.trim.strut_force, t.trim.implied_slack_load_factor, t.trim.strut_gap,
+              std::string(brace::to_string(t.trim.status)).c_str());
+  ASSERT_EQ(t.trim.status, brace::Status::kSuccess) << t.trim.message;
+  EXPECT_NEAR(t.trim.strut_force, *c.strut_force_target, 5e-3 * *c.strut_force_target);
+  // between the SLF-0 and SLF-0.8 forces, so its implied SLF lies in (0, 0.8)
+  EXPECT_GT(t.trim.implied_slack_load_factor, 0.0);
+  EXPECT_LT(t.trim.implied_slack_load_factor, 0.8);
+}
+
 TEST(ReferenceAnalysis, CompressiveForceNeverRaisesTheFlutterSpeedAlongAJunctionSweep) {
   // The seed's thesis (Ch. 5): at every junction position the P Kg flutter speed is not above
   // the one without it (asserted). The seed also finds the reduction growing as the junction
@@ -103,8 +132,8 @@ TEST(ReferenceAnalysis, AicCacheReturnsTheSameMatricesAndIsSharedBetweenRuns) {
   const ReferenceResult r1 = run_reference_analysis(SbwConfiguration::seed_reference(), o);
   const ReferenceResult r2 = run_reference_analysis(SbwConfiguration::seed_reference(), o);
   std::printf("run 1: %ld AIC sets computed, %ld reused; run 2: %ld computed, %ld reused; V_f %.10g / %.10g m/s\n",
-              r1.aic_misses, r1.aic_hits, r2.aic_misses, r2.aic_hits,
-              r1.with_preload.flutter_speed.value_or(0.0), r2.with_preload.flutter_speed.value_or(0.0));
+              r1.aic_misses, r1.aic_hits, r2.aic_misses, r2.aic_hits, r1.with_preload.flutter_speed.value_or(0.0),
+              r2.with_preload.flutter_speed.value_or(0.0));
   EXPECT_GE(r1.aic_misses, 1);
   EXPECT_EQ(r2.aic_misses, 0);
   EXPECT_GE(r2.aic_hits, 2);

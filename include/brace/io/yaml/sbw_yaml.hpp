@@ -22,7 +22,8 @@
 ///   masses: {nonstructural_areal_density (kg/m^2, a bare SI number), nonstructural_chord_position
 ///            (fraction of the chord, 0.5 = spread uniformly), fuel: {mass, outboard_eta},
 ///            point_masses: [{name, eta, mass, offset: [x, y, z], inertia: [9 values, row-major]}]},
-///   aircraft: {gross_weight (force), reference_area, cruise_mach, cruise_altitude, slack_load_factor},
+///   aircraft: {gross_weight (force), reference_area, cruise_mach, cruise_altitude, slack_load_factor,
+///             strut_force_target (force, or "none": the 1 g strut force the trim solves the gap for)},
 ///   analysis: {altitude, n_modes, structural_damping, compressive_force}.
 /// Errors: every unknown key (with "did you mean"), bad value and configuration rule
 /// (SbwConfiguration::validate, reported at the document root) is an InputError with file, line
