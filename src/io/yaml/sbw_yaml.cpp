@@ -115,7 +115,15 @@ struct Reader {
 };
 
 std::string num(double v) { return format_g(v, 17); }
-std::string q(double v, const char* unit) { return "\"" + num(v) + " " + unit + "\""; }
+std::string q(double v, const char* unit) {
+  // appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "\"" + std::string&&
+  std::string s = "\"";
+  s += num(v);
+  s += ' ';
+  s += unit;
+  s += '"';
+  return s;
+}
 std::string list(const std::vector<double>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
