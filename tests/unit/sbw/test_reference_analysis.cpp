@@ -92,6 +92,34 @@ TEST(ReferenceAnalysis, TheStrutForceLawsOfTheSlackLoadFactorAndTheTarget) {
   EXPECT_LT(t.trim.implied_slack_load_factor, 0.8);
 }
 
+TEST(ReferenceAnalysis, CompressedMembersLowerAndTensionedMembersRaiseEveryFrequency) {
+  // Decision 2 of the strut-braced wing issue, as a law: Kg(N) of a member is N times a positive
+  // semi-definite matrix (the Gallagher-Lee form, the integral of the transverse slopes squared),
+  // so with only the compressed members' Kg (N < 0) the stiffness falls in the Loewner order and,
+  // by Courant-Fischer, no eigenvalue rises; with only the tensioned members' none falls. The 1 g
+  // trim's own forces on the seed's aircraft (strut in tension, inner wing compressed).
+  ReferenceOptions o = coarse();
+  o.run_flutter = false;
+  o.run_buckling = false;
+  o.cantilever = false;
+  const ReferenceResult r = run_reference_analysis(SbwConfiguration::seed_reference(), o);
+  ASSERT_EQ(r.trim.status, brace::Status::kSuccess) << r.trim.message;
+  const brace::structure::AssembledModel am(r.model.model);
+  const Eigen::VectorXd n = r.trim.axial_force;
+  const Eigen::VectorXd compressed = n.cwiseMin(0.0), tensioned = n.cwiseMax(0.0);
+  const int modes = 8;
+  const auto plain = preloaded_modes(am, Eigen::VectorXd(), modes);
+  const auto soft = preloaded_modes(am, compressed, modes), stiff = preloaded_modes(am, tensioned, modes);
+  ASSERT_EQ(plain.omega_squared.size(), modes);
+  for (int i = 0; i < modes; ++i) {
+    std::printf("mode %d: K %.9f Hz, K + Kg(compressed) %.9f Hz, K + Kg(tensioned) %.9f Hz\n", i + 1,
+                plain.frequency_hz[i], soft.frequency_hz[i], stiff.frequency_hz[i]);
+    // eigenvalues to the solver's relative accuracy (residuals <= 1e-10 of ||K phi||)
+    EXPECT_LE(soft.omega_squared[i], plain.omega_squared[i] * (1.0 + 1e-9)) << "mode " << i + 1;
+    EXPECT_GE(stiff.omega_squared[i], plain.omega_squared[i] * (1.0 - 1e-9)) << "mode " << i + 1;
+  }
+}
+
 TEST(ReferenceAnalysis, CompressiveForceNeverRaisesTheFlutterSpeedAlongAJunctionSweep) {
   // The seed's thesis (Ch. 5): at every junction position the P Kg flutter speed is not above
   // the one without it (asserted). The seed also finds the reduction growing as the junction
