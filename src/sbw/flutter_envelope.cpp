@@ -41,12 +41,6 @@ std::vector<double> default_altitudes() {
   return h;
 }
 
-// The reference analysis's default k list (reference_analysis.cpp, default_ks), used when the
-// options give none.
-std::vector<double> default_ks() {
-  return {0.0, 0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.13, 0.16, 0.2, 0.25, 0.3, 0.4, 0.6, 0.9, 1.2};
-}
-
 }  // namespace
 
 DesignSpeeds design_speeds(const SbwConfiguration& config, const study::EnvelopeRules& rules) {
@@ -263,8 +257,8 @@ FlutterEnvelopeResult run_flutter_envelope(const SbwConfiguration& config, const
   ro.cantilever = want_cantilever;
   auto cache = ro.aic_cache ? ro.aic_cache : std::make_shared<aero::AicCache>();
   const long hits0 = cache->hits(), misses0 = cache->misses();
-  Solver solver{options, ro.reduced_frequencies.empty() ? default_ks() : ro.reduced_frequencies, 0.0, *cache,
-                config.cruise_mach};
+  Solver solver{options, ro.reduced_frequencies.empty() ? default_reduced_frequencies() : ro.reduced_frequencies, 0.0,
+                *cache, config.cruise_mach};
 
   // The strutless model does not depend on the fuel's effect on trim, only on its mass.
   for (double fuel : out.fuel_masses) {

@@ -22,6 +22,10 @@
 
 namespace brace::sbw {
 
+std::vector<double> default_reduced_frequencies() {
+  return {0.0, 0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.13, 0.16, 0.2, 0.25, 0.3, 0.4, 0.6, 0.9, 1.2};
+}
+
 namespace {
 
 using Clock = SteadyClock;
@@ -32,9 +36,7 @@ std::vector<double> default_velocities() {
   return v;
 }
 
-std::vector<double> default_ks() {
-  return {0.0, 0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.13, 0.16, 0.2, 0.25, 0.3, 0.4, 0.6, 0.9, 1.2};
-}
+std::vector<double> default_ks() { return default_reduced_frequencies(); }
 
 }  // namespace
 

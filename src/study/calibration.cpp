@@ -252,8 +252,9 @@ CalibrationResult calibrate(const ParameterisedModel& model, const std::vector<C
     }
     J = Jr;
   }
-  const auto y = c.outputs_at(x.data());
-  r.final_outputs = y ? *y : std::vector<double>(nr, 0.0);
+  // the outputs at the solution from its residuals (r_i = w_i (y_i - t_i) / |t_i|)
+  r.final_outputs.resize(nr);
+  for (int i = 0; i < nr; ++i) r.final_outputs[i] = c.target[i] + res[i] * std::abs(c.target[i]) / c.weight[i];
   r.residuals = res;
   for (double v : res) r.final_cost += 0.5 * v * v;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);

@@ -126,6 +126,9 @@ struct BucklingFactor {
 };
 [[nodiscard]] BucklingFactor buckling_factor(const structure::AssembledModel& model, const Eigen::VectorXd& axial);
 
+/// The k list of Q(k) when ReferenceOptions::reduced_frequencies is empty (also the envelope's).
+[[nodiscard]] std::vector<double> default_reduced_frequencies();
+
 /// Modes of (K + Kg(N)) phi = omega^2 M phi for given beam axial forces (empty: none), shapes
 /// over the full DOFs.
 [[nodiscard]] structure::ModesResult preloaded_modes(const structure::AssembledModel& model,
