@@ -45,6 +45,7 @@ py::object case_to_py(const sbw::FlutterCase& c) {
     e["velocity"] = x.crossing.velocity, e["frequency_hz"] = x.crossing.frequency_hz;
     e["peak_damping"] = x.peak_damping, e["peak_velocity"] = x.peak_velocity;
     e["restabilises_at"] = optional_double(x.restabilises_at), e["rises_to_sweep_end"] = x.rises_to_sweep_end;
+    e["extrapolated"] = x.extrapolated;
     e["criterion_velocity"] = optional_double(x.criterion_velocity), e["description"] = x.description;
     xs.append(e);
   }

@@ -718,9 +718,15 @@ std::string FlutterResult::report() const {
     any = true;
   }
   for (const ClassifiedCrossing& c : metrics.crossings) {
-    if (c.kind != CrossingClass::kHump || (f != nullptr && c.crossing.velocity > f->velocity)) continue;
-    os << (any ? "; " : "") << (f == nullptr && !any ? "no hard flutter; " : "") << "hump on branch "
-       << c.crossing.branch + 1 << " at V = " << c.crossing.velocity << " m/s (peak g " << c.peak_damping << ")";
+    const bool hump = c.kind == CrossingClass::kHump;
+    if ((!hump && !c.extrapolated) || (f != nullptr && c.crossing.velocity > f->velocity)) continue;
+    os << (any ? "; " : "") << (f == nullptr && !any ? "no hard flutter; " : "")
+       << (hump ? "hump on branch " : "crossing on extrapolated Q(k) on branch ") << c.crossing.branch + 1
+       << " at V = " << c.crossing.velocity << " m/s ";
+    if (hump)
+      os << "(peak g " << c.peak_damping << ")";
+    else
+      os << "(k = " << c.crossing.reduced_frequency << " outside the table: not a result)";
     any = true;
   }
   if (d != nullptr) {

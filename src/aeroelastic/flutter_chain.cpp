@@ -222,4 +222,88 @@ ModalModel select_modes(const ModalModel& m, const std::vector<int>& idx) {
   return r;
 }
 
+void ModeConvergenceOptions::validate() const {
+  for (std::size_t i = 0; i < mode_counts.size(); ++i)
+    if (mode_counts[i] < 1 || (i > 0 && mode_counts[i] <= mode_counts[i - 1]))
+      throw ArgumentError("ModeConvergenceOptions.mode_counts must be >= 1 and increase strictly (entry " +
+                          std::to_string(i) + ")");
+  if (!(settled > 0.0) || !std::isfinite(settled))
+    throw ArgumentError("ModeConvergenceOptions.settled = " + format_g(settled) + " must be > 0");
+  if (!(flag > 0.0) || !std::isfinite(flag))
+    throw ArgumentError("ModeConvergenceOptions.flag = " + format_g(flag) + " must be > 0");
+}
+
+ModeConvergence mode_convergence(const ModalStructure& structure, const GafTable& gaf, const FlutterOptions& flutter,
+                                 const ModeCountFlutter& headline, const ModeConvergenceOptions& options,
+                                 const CrossingClassOptions& classes, double min_frequency_hz) {
+  options.validate();
+  const int available = static_cast<int>(structure.mass.rows());
+  if (gaf.n_mode() != available)
+    throw ArgumentError("mode_convergence: the table has " + std::to_string(gaf.n_mode()) + " modes, the structure " +
+                        std::to_string(available));
+  ModeConvergence out;
+  out.counts.push_back(headline);
+  for (int n : options.mode_counts) {
+    if (n <= out.counts.back().n_modes) continue;
+    const bool last = n >= available;
+    n = std::min(n, available);
+    if (n <= out.counts.back().n_modes) break;
+    ModalStructure s;
+    s.mass = structure.mass.topLeftCorner(n, n);
+    s.stiffness = structure.stiffness.topLeftCorner(n, n);
+    if (structure.damping.size() > 0) s.damping = structure.damping.topLeftCorner(n, n);
+    s.structural_damping = structure.structural_damping;
+    GafTable t;
+    t.mach = gaf.mach;
+    t.reference_semichord = gaf.reference_semichord;
+    t.k = gaf.k;
+    t.interpolation = gaf.interpolation;
+    for (const auto& q : gaf.q) t.q.push_back(q.topLeftCorner(n, n));
+    FlutterOptions fo = flutter;
+    if (!options.track_added_modes && fo.n_track_modes < 0) fo.n_track_modes = headline.n_modes;
+    const FlutterResult r = solve_flutter(s, t, fo);
+    const CriticalCrossings x = critical_crossings(r, min_frequency_hz, classes);
+    ModeCountFlutter m;
+    m.n_modes = n;
+    m.status = r.status;
+    if (x.flutter) {
+      m.flutter_speed = x.flutter->velocity;
+      m.flutter_frequency = x.flutter->frequency_hz;
+      m.flutter_mode = x.flutter_mode;
+    }
+    const ModeCountFlutter& prev = out.counts.back();
+    bool settled_now = false;
+    if (m.flutter_speed && prev.flutter_speed) {
+      const double change = std::abs(*m.flutter_speed / *prev.flutter_speed - 1.0);
+      out.max_change = std::max(out.max_change.value_or(0.0), change);
+      out.flagged = out.flagged || change > options.flag;
+      settled_now = change < options.settled;
+    } else if (m.flutter_speed.has_value() != prev.flutter_speed.has_value()) {
+      out.flagged = true;
+    } else {
+      settled_now = true;  // no flutter at either count
+    }
+    out.counts.push_back(m);
+    out.settled = settled_now;
+    if (settled_now || last) break;
+  }
+  if (out.counts.size() == 1) out.settled = true;
+  std::string ns, vs;
+  for (const auto& c : out.counts) {
+    ns += (ns.empty() ? "" : "/") + std::to_string(c.n_modes);
+    vs += (vs.empty() ? "" : " / ") +
+          (c.flutter_speed ? format_g(*c.flutter_speed, 5) + " m/s (mode " + std::to_string(c.flutter_mode + 1) + ", " +
+                                 format_g(*c.flutter_frequency, 4) + " Hz)"
+                           : std::string("none"));
+  }
+  out.summary = "V_f with " + ns + " modes: " + vs;
+  if (out.max_change) out.summary += " (max change " + format_g(100.0 * *out.max_change, 3) + " %)";
+  if (out.flagged)
+    out.summary += " -- FLAGGED: the flutter speed changes by more than " + format_g(100.0 * options.flag, 3) +
+                   " % with the mode count (or flutter appears or vanishes)";
+  else if (!out.settled && out.counts.size() > 1)
+    out.summary += "; not settled below " + format_g(100.0 * options.settled, 3) + " %";
+  return out;
+}
+
 }  // namespace brace::aeroelastic

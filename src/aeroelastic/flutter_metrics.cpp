@@ -21,7 +21,7 @@ const char* to_string(CrossingClass c) noexcept { return c == CrossingClass::kHu
 
 const ClassifiedCrossing* FlutterMetrics::first_hard(double min_frequency_hz) const {
   for (const auto& c : crossings)
-    if (c.kind == CrossingClass::kHard && c.crossing.frequency_hz > min_frequency_hz) return &c;
+    if (c.kind == CrossingClass::kHard && !c.extrapolated && c.crossing.frequency_hz > min_frequency_hz) return &c;
   return nullptr;
 }
 
@@ -79,6 +79,15 @@ FlutterMetrics classify_crossings(const FlutterResult& result, const CrossingCla
     c.peak_damping = 0.0;
     c.peak_velocity = x.velocity;
     const FlutterPoint* last_in = nullptr;
+    {
+      // The points bracketing the crossing: the last before V_c and the first at or after it.
+      const FlutterPoint *before = nullptr, *after = nullptr;
+      for (const FlutterPoint* p : pts) {
+        if (p->velocity < x.velocity) before = p;
+        else if (!after) after = p;
+      }
+      c.extrapolated = (before && before->extrapolated) || (after && after->extrapolated);
+    }
     for (const FlutterPoint* p : pts) {
       if (p->velocity < x.velocity || p->velocity > end) continue;
       last_in = p;
@@ -99,7 +108,10 @@ FlutterMetrics classify_crossings(const FlutterResult& result, const CrossingCla
                     format_g(c.peak_velocity, 5) + " m/s" +
                     (c.restabilises_at      ? ", restabilises at " + format_g(*c.restabilises_at, 5) + " m/s"
                      : c.rises_to_sweep_end ? ", still rising at the end of the sweep"
-                                            : "");
+                                            : "") +
+                    (c.extrapolated ? "; on extrapolated Q(k): k = " + format_g(x.reduced_frequency, 4) +
+                                          " is outside the table (not a result)"
+                                    : "");
     m.crossings.push_back(std::move(c));
   }
   return m;

@@ -125,6 +125,9 @@ void SbwConfiguration::validate() const {
           "must be >= 0 [kg/m^2]");
   require(nonstructural_chord_position > 0.0 && nonstructural_chord_position < 1.0, "nonstructural_chord_position",
           nonstructural_chord_position, "must be in (0, 1) (a fraction of the chord)");
+  require(nonstructural_radius_of_gyration > 0.0 && nonstructural_radius_of_gyration <= 0.5,
+          "nonstructural_radius_of_gyration", nonstructural_radius_of_gyration,
+          "must be in (0, 0.5] (a fraction of the chord; 0.2887 = a uniform spread)");
   require(strut_nonstructural_mass_per_length >= 0.0, "strut_nonstructural_mass_per_length",
           strut_nonstructural_mass_per_length, "must be >= 0 [kg/m]");
   require(fuel_mass >= 0.0, "fuel_mass", fuel_mass, "must be >= 0 [kg]");

@@ -85,9 +85,10 @@ WingTable wing_table(const SbwConfiguration& c, const Eigen::Vector3d& d, int n)
     std::vector<section::PointMass> ns;
     if (c.nonstructural_areal_density > 0.0) {
       // Centred at nonstructural_chord_position (0.5: spread uniformly over the chord), polar
-      // inertia about its centre m c^2 / 12 (of a uniform spread).
+      // inertia about its centre m (r c)^2 (r = 1/sqrt(12): a uniform spread).
       const double m = c.nonstructural_areal_density * cn;
-      ns.push_back({"non-structural", Eigen::Vector2d(c.nonstructural_chord_position * cn, 0.0), m, m * cn * cn / 12.0});
+      const double rc = c.nonstructural_radius_of_gyration * cn;
+      ns.push_back({"non-structural", Eigen::Vector2d(c.nonstructural_chord_position * cn, 0.0), m, m * rc * rc});
     }
     if (c.fuel_mass > 0.0 && fuel_weight[k] > 0.0) {
       const double m = c.fuel_mass * fuel_weight[k] / fuel_integral;

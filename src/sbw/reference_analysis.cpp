@@ -43,6 +43,7 @@ std::vector<double> default_ks() { return default_reduced_frequencies(); }
 void ReferenceOptions::validate() const {
   generator.validate();
   crossing_classes.validate();
+  mode_convergence.validate();
   if (!(load_factor > 0.0) || !std::isfinite(load_factor))
     throw ArgumentError("ReferenceOptions.load_factor must be > 0, got " + std::to_string(load_factor));
   for (std::size_t i = 0; i < velocities.size(); ++i)
@@ -103,20 +104,28 @@ structure::ModesResult preloaded_modes(const structure::AssembledModel& model, c
 
 namespace {
 
-// Flutter of one structural model: GAF at `mach`, PK (and K) at the analysis density.
-void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel& mm, double mach, double rho, double b,
-                const ReferenceOptions& o, aero::AicCache& cache) {
-  c.mach = mach;
+aeroelastic::GafOptions gaf_options(const ReferenceOptions& o, double b) {
   aeroelastic::GafOptions go;
   go.aero.method = aero::UnsteadyMethod::kDlm;
   go.aero.reference_semichord = b;
   go.reduced_frequencies = o.reduced_frequencies.empty() ? default_ks() : o.reduced_frequencies;
-  const aeroelastic::GafTable gaf = aeroelastic::gaf_table(mm.shapes, m.mesh, mach, go, &cache);
+  return go;
+}
+
+aeroelastic::FlutterOptions pk_options(const ReferenceOptions& o, double rho) {
   aeroelastic::FlutterOptions fo;
   fo.method = aeroelastic::FlutterMethod::kPK;
   fo.velocities = o.velocities.empty() ? default_velocities() : o.velocities;
   fo.densities = {rho};
-  c.pk = aeroelastic::solve_flutter(mm.structure, gaf, fo);
+  return fo;
+}
+
+// Flutter of one structural model: GAF at `mach`, PK (and K) at the analysis density.
+void solve_case(FlutterCase& c, const SbwModel& m, const aeroelastic::ModalModel& mm, double mach, double rho, double b,
+                const ReferenceOptions& o, aero::AicCache& cache) {
+  c.mach = mach;
+  const aeroelastic::GafTable gaf = aeroelastic::gaf_table(mm.shapes, m.mesh, mach, gaf_options(o, b), &cache);
+  c.pk = aeroelastic::solve_flutter(mm.structure, gaf, pk_options(o, rho));
   if (o.k_method) {
     aeroelastic::FlutterOptions ko;
     ko.method = aeroelastic::FlutterMethod::kK;
@@ -148,9 +157,9 @@ std::vector<structure::ComponentGroup> component_groups(const SbwModel& m) {
 
 // Flutter with the Mach matched to the flutter speed at the analysis altitude (or given), from
 // `guess` (the previous case's Mach saves a step): aeroelastic::match_mach.
-void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResult& modes, double rho, double a,
-                   double b, double guess, double damping_g, const ReferenceOptions& o, aero::AicCache& cache,
-                   ReferenceResult& out) {
+void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResult& modes,
+                   const structure::ModesResult& more_modes, double rho, double a, double b, double guess,
+                   double damping_g, const ReferenceOptions& o, aero::AicCache& cache, ReferenceResult& out) {
   c.modes = modes;
   // Not solved: the reason goes with the case's status (a reader of c.pk alone sees it), and
   // into the notes of the report.
@@ -194,6 +203,27 @@ void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResu
   c.mach_history = r.history;
   c.mach_limited = r.limited;
   for (const auto& n : r.notes) out.notes.push_back(c.label + ": " + n);
+
+  // Decision 4: V_f with more modes, at the Mach of the headline, on one table of all modes.
+  const auto& counts = o.mode_convergence.mode_counts;
+  if (counts.empty() || more_modes.shapes.cols() <= modes.shapes.cols() || c.pk.branches.empty()) return;
+  aeroelastic::ModalModelResult big = aeroelastic::modal_model_for_mesh(more_modes, m.mesh, m.model, {}, m.splines);
+  if (big.status != Status::kSuccess) {
+    out.notes.push_back(c.label + ": mode convergence not checked: the spline transfer: " + big.message);
+    return;
+  }
+  big.model.structure.structural_damping = mm.structure.structural_damping;
+  const aeroelastic::GafTable gaf =
+      aeroelastic::gaf_table(big.model.shapes, m.mesh, c.mach, gaf_options(o, b), &cache);
+  aeroelastic::ModeCountFlutter headline;
+  headline.n_modes = static_cast<int>(modes.shapes.cols());
+  headline.flutter_speed = c.flutter_speed;
+  headline.flutter_frequency = c.flutter_frequency;
+  headline.flutter_mode = c.flutter_branch;
+  headline.status = c.pk.status;
+  c.mode_convergence = aeroelastic::mode_convergence(big.model.structure, gaf, pk_options(o, rho), headline,
+                                                     o.mode_convergence, o.crossing_classes);
+  if (c.mode_convergence->flagged) out.notes.push_back(c.label + ": " + c.mode_convergence->summary);
 }
 
 }  // namespace
@@ -269,6 +299,16 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   const structure::ModesResult m_pre = config.compressive_force && options.run_trim && r.trim.status == Status::kSuccess
                                            ? preloaded_modes(am, r.trim.axial_force, config.n_modes)
                                            : m_plain;
+  // The larger bases of the mode-count check (ReferenceOptions::mode_convergence).
+  const auto& counts = options.mode_convergence.mode_counts;
+  const int more_count = counts.empty() ? 0 : counts.back();
+  const bool more = options.run_flutter && more_count > config.n_modes;
+  const structure::ModesResult m_plain_more = more ? preloaded_modes(am, none, more_count) : structure::ModesResult{};
+  const structure::ModesResult m_pre_more = !more ? structure::ModesResult{}
+                                            : config.compressive_force && options.run_trim &&
+                                                      r.trim.status == Status::kSuccess
+                                                ? preloaded_modes(am, r.trim.axial_force, more_count)
+                                                : m_plain_more;
   r.seconds.emplace_back("modes", seconds_since(t0));
   say("modes: f1 = " + std::to_string(m_plain.frequency_hz[0]) + " Hz (with the 1 g preload " +
       std::to_string(m_pre.frequency_hz[0]) + " Hz)");
@@ -284,9 +324,9 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
   if (options.run_flutter) {
     t0 = Clock::now();
     const double guess = config.cruise_mach;
-    solve_matched(r.with_preload, r.model, m_pre, r.analysis_density, r.speed_of_sound, b, guess,
+    solve_matched(r.with_preload, r.model, m_pre, m_pre_more, r.analysis_density, r.speed_of_sound, b, guess,
                   config.structural_damping, options, cache, r);
-    solve_matched(r.without_preload, r.model, m_plain, r.analysis_density, r.speed_of_sound, b,
+    solve_matched(r.without_preload, r.model, m_plain, m_plain_more, r.analysis_density, r.speed_of_sound, b,
                   r.with_preload.flutter_speed ? r.with_preload.mach : guess, config.structural_damping, options, cache,
                   r);
     r.seconds.emplace_back("flutter", seconds_since(t0));
@@ -302,7 +342,10 @@ ReferenceResult run_reference_analysis(const SbwConfiguration& config, const Ref
     const structure::AssembledModel ac(cant.model);
     const structure::ModesResult m_cant = preloaded_modes(ac, none, config.n_modes);
     if (options.run_flutter)
-      solve_matched(r.cantilever, cant, m_cant, r.analysis_density, r.speed_of_sound, b,
+      solve_matched(r.cantilever, cant, m_cant,
+                    options.run_flutter && more_count > config.n_modes ? preloaded_modes(ac, none, more_count)
+                                                                       : structure::ModesResult{},
+                    r.analysis_density, r.speed_of_sound, b,
                     r.without_preload.flutter_speed ? r.without_preload.mach : config.cruise_mach,
                     config.structural_damping, options, cache, r);
     else
@@ -374,13 +417,16 @@ std::string ReferenceResult::report() const {
     }
     if (c.divergence_speed) os << "; divergence " << *c.divergence_speed << " m/s";
     os << "\n";
-    std::string humps;
-    for (const auto& h : c.metrics.crossings)
-      if (h.kind == aeroelastic::CrossingClass::kHump)
-        humps += (humps.empty() ? "" : "; ") + ("mode " + std::to_string(h.mode + 1) + name_of(c, h.mode) + " at " +
-                                                format_g(h.crossing.velocity, 6) + " m/s, " +
-                                                format_g(h.crossing.frequency_hz, 4) + " Hz (" + h.description + ")");
+    std::string humps, extrapolated;
+    for (const auto& h : c.metrics.crossings) {
+      std::string& list = h.kind == aeroelastic::CrossingClass::kHump ? humps : extrapolated;
+      if (h.kind == aeroelastic::CrossingClass::kHump || h.extrapolated)
+        list += (list.empty() ? "" : "; ") + ("mode " + std::to_string(h.mode + 1) + name_of(c, h.mode) + " at " +
+                                              format_g(h.crossing.velocity, 6) + " m/s, " +
+                                              format_g(h.crossing.frequency_hz, 4) + " Hz (" + h.description + ")");
+    }
     if (!humps.empty()) os << "      humps (not flutter): " << humps << "\n";
+    if (!extrapolated.empty()) os << "      crossings on extrapolated Q(k) (not headlined): " << extrapolated << "\n";
     if (!c.mode_energy.empty()) {
       os << "      modes:";
       for (std::size_t i = 0; i < c.mode_energy.size() && i < 8; ++i)
@@ -388,6 +434,7 @@ std::string ReferenceResult::report() const {
            << c.mode_energy[i].name;
       os << "\n";
     }
+    if (c.mode_convergence) os << "      mode count: " << c.mode_convergence->summary << "\n";
     if (c.metrics.criterion_velocity)
       os << "      damping g reaches -" << c.metrics.criterion_damping << " (MIL-A-8870C margin) at "
          << *c.metrics.criterion_velocity << " m/s, branch of mode "

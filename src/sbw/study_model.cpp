@@ -71,6 +71,9 @@ std::vector<Entry> make_entries() {
   real("wing.nonstructural_chord_position", "1",
        "chord fraction where the non-structural wing mass is centred (nonstructural_chord_position)",
        &SbwConfiguration::nonstructural_chord_position);
+  real("wing.nonstructural_radius_of_gyration", "1",
+       "radius of gyration of the non-structural wing mass about its centre / chord (nonstructural_radius_of_gyration)",
+       &SbwConfiguration::nonstructural_radius_of_gyration);
   real("strut.nonstructural_mass_per_length", "kg/m", "non-structural strut mass (strut_nonstructural_mass_per_length)",
        &SbwConfiguration::strut_nonstructural_mass_per_length);
   real("fuel.outboard_eta", "1", "fuel from the root to this y / (b/2) (fuel_outboard_eta)",
@@ -165,7 +168,8 @@ namespace {
 constexpr std::string_view kCases[] = {"with_pkg", "without_pkg", "cantilever"};
 constexpr std::string_view kCaseQuantities[] = {"flutter_speed",    "flutter_frequency",   "flutter_mode",
                                                 "divergence_speed", "flutter_ratio",       "mach",
-                                                "criterion_speed",  "first_crossing_speed"};
+                                                "criterion_speed",  "first_crossing_speed", "mode_count_change",
+                                                "mode_count_flagged"};
 constexpr std::string_view kGlobal[] = {"trim.alpha",      "trim.strut_force", "trim.iterations",
                                         "buckling_factor", "dive_speed",       "buckling.strut_force_ratio"};
 
@@ -197,11 +201,36 @@ std::optional<int> frequency_index(std::string_view q) {
   return i >= 1 ? std::optional<int>(i) : std::nullopt;
 }
 
+// <motion>_f<i> with motion vertical, in_plane, torsion: the i-th wing mode of that class.
+constexpr std::string_view kMotions[] = {"vertical_f", "in_plane_f", "torsion_f"};
+std::optional<std::pair<int, int>> class_frequency_index(std::string_view q) {
+  for (int m = 0; m < 3; ++m) {
+    const std::string_view p = kMotions[m];
+    if (q.size() > p.size() && q.substr(0, p.size()) == p)
+      if (auto i = frequency_index(q.substr(p.size() - 1))) return std::pair<int, int>{m, *i};
+  }
+  return std::nullopt;
+}
+
+// The class of a mode for the pairing outputs: -1 unless the wing has the largest kinetic
+// share of the components; then the motion (0 vertical, 1 in-plane, 2 torsion, 3 axial/other)
+// with the largest strain-energy share.
+int wing_mode_class(const structure::ModeEnergy& e) {
+  const structure::ComponentShare* top = nullptr;
+  for (const auto& c : e.components)
+    if (!top || c.kinetic > top->kinetic) top = &c;
+  if (!top || top->name != "wing") return -1;
+  const auto& s = e.strain;
+  const double v[] = {s.vertical_bending, s.in_plane_bending, s.torsion, std::max(s.axial, s.other)};
+  return static_cast<int>(std::max_element(std::begin(v), std::end(v)) - std::begin(v));
+}
+
 std::vector<std::string> output_examples() {
   std::vector<std::string> v;
   for (auto c : kCases) {
     for (auto q : kCaseQuantities) v.push_back(std::string(c) + "." + std::string(q));
     v.push_back(std::string(c) + ".f1");
+    for (auto m : kMotions) v.push_back(std::string(c) + "." + std::string(m) + "1");
   }
   for (auto g : kGlobal) v.emplace_back(g);
   return v;
@@ -218,7 +247,7 @@ void check_study_output(std::string_view name) {
   bool ok = false;
   if (c >= 0) {
     for (auto k : kCaseQuantities) ok = ok || q == k;
-    ok = ok || frequency_index(q).has_value();
+    ok = ok || frequency_index(q).has_value() || class_frequency_index(q).has_value();
   } else {
     for (auto g : kGlobal) ok = ok || name == g;
   }
@@ -228,8 +257,8 @@ void check_study_output(std::string_view name) {
   os << "unknown study output '" << name << "'";
   if (auto s = study::nearest_name(name, examples)) os << " (did you mean '" << *s << "'?)";
   os << "; outputs are <case>.{flutter_speed, flutter_frequency, flutter_mode, divergence_speed, flutter_ratio, "
-        "criterion_speed, first_crossing_speed, "
-        "mach, f1, f2, ...} with <case> = with_pkg, without_pkg, cantilever, and trim.alpha, trim.strut_force, "
+        "criterion_speed, first_crossing_speed, mode_count_change, mode_count_flagged, "
+        "mach, f1, f2, ..., vertical_f1, in_plane_f1, torsion_f1, ...} with <case> = with_pkg, without_pkg, cantilever, and trim.alpha, trim.strut_force, "
         "trim.iterations, buckling_factor, dive_speed, buckling.strut_force_ratio";
   throw ArgumentError(os.str());
 }
@@ -243,6 +272,7 @@ std::vector<std::string> default_study_outputs(bool with_ratio, bool cantilever)
     v.push_back(c + ".flutter_frequency");
     v.push_back(c + ".flutter_mode");
     if (with_ratio) v.push_back(c + ".flutter_ratio");
+    if (c != "cantilever") v.push_back(c + ".mode_count_flagged");
   }
   v.emplace_back("with_pkg.divergence_speed");
   v.emplace_back("buckling_factor");
@@ -283,6 +313,20 @@ study::OutputValue extract_output(const ReferenceResult& r, std::string_view nam
       out.value = c.modes.frequency_hz[*i - 1];
     return out;
   }
+  if (auto mi = class_frequency_index(q)) {
+    // Pairing by mode type (issue "the strut-braced wing answer"): the mi->second-th wing mode
+    // of the class among the computed modes, by increasing frequency.
+    static constexpr const char* kWhat[] = {"vertical bending", "in-plane bending", "torsion"};
+    int seen = 0;
+    for (const auto& e : c.mode_energy)
+      if (wing_mode_class(e) == mi->first && ++seen == mi->second) {
+        out.value = e.frequency_hz;
+        return out;
+      }
+    need(false, "only " + std::to_string(seen) + " wing " + kWhat[mi->first] + " mode(s) among the " +
+                    std::to_string(c.mode_energy.size()) + " computed (analysis.n_modes)");
+    return out;
+  }
   const std::string not_solved = c.pk.message.empty() ? std::string("flutter not solved") : c.pk.message;
   const std::string no_flutter = c.pk.branches.empty() ? not_solved
                                                        : "no PK flutter crossing in the velocity range (" +
@@ -311,6 +355,16 @@ study::OutputValue extract_output(const ReferenceResult& r, std::string_view nam
     if (need(!c.metrics.crossings.empty(),
              c.pk.branches.empty() ? not_solved : "no PK flutter crossing of any class in the velocity range"))
       out.value = c.metrics.crossings.front().crossing.velocity;
+  } else if (q == "mode_count_change" || q == "mode_count_flagged") {
+    const auto& mc = c.mode_convergence;
+    if (!need(mc.has_value(), c.pk.branches.empty() ? not_solved
+                                                   : "the mode-count check did not run (mode_counts empty or no "
+                                                     "larger basis than n_modes)"))
+      return out;
+    if (q == "mode_count_flagged")
+      out.value = mc->flagged ? 1.0 : 0.0;
+    else if (need(mc->max_change.has_value(), "no flutter speed at two consecutive mode counts (" + mc->summary + ")"))
+      out.value = *mc->max_change;
   } else if (q == "mach") {
     if (need(!c.pk.branches.empty(), not_solved)) out.value = c.mach;
   }
@@ -344,9 +398,22 @@ bool StudyModel::needs_reference_speed(std::string_view name) const {
   return split_case(name).second == "flutter_ratio";
 }
 
+std::string StudyModel::output_unit(std::string_view name) const {
+  const auto [c, q] = split_case(name);
+  if (c >= 0) {
+    if (frequency_index(q) || class_frequency_index(q) || q == "flutter_frequency") return "Hz";
+    if (q.size() > 6 && q.substr(q.size() - 6) == "_speed") return "m/s";
+    return "1";
+  }
+  if (name == "trim.alpha") return "rad";
+  if (name == "trim.strut_force") return "N";
+  if (name == "dive_speed") return "m/s";
+  return "1";
+}
+
 bool StudyModel::is_aeroelastic_output(std::string_view name) const {
   const auto [c, q] = split_case(name);
-  return c >= 0 && !frequency_index(q).has_value();
+  return c >= 0 && !frequency_index(q).has_value() && !class_frequency_index(q).has_value();
 }
 
 void StudyModel::validate() const {

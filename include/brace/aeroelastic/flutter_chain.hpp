@@ -158,6 +158,46 @@ struct FlutterChainError : ArgumentError {
                                                    const FlutterChainOptions& options, aero::AicCache* cache = nullptr,
                                                    const Progress& progress = {});
 
+/// Mode-count convergence of a flutter result (issue "the strut-braced wing answer", decision 4):
+/// the first hard flutter crossing (critical_crossings) with the first n modes of a larger modal
+/// basis, for increasing n. Q(k) of the first n modes is the leading n x n block of the larger
+/// table (a generalized force couples two modes only), so one table serves every count.
+struct ModeConvergenceOptions {
+  std::vector<int> mode_counts{10, 20, 30};  ///< increasing, >= 1; empty: no convergence check
+  double settled = 0.01;  ///< stop once the relative change of V_f between two counts is below it
+  double flag = 0.02;     ///< a relative change above it (or flutter appearing or vanishing) is flagged
+  /// false (default): the larger bases track the branches of the headline's modes only (the
+  /// check asks whether more modes in the basis move them; a flutter of an added mode's own
+  /// branch needs that mode in the headline); the cost of a count n is then about
+  /// n_headline / n of tracking every branch. true: every branch is tracked.
+  bool track_added_modes = false;
+  void validate() const;  ///< throws ArgumentError naming the field
+};
+struct ModeCountFlutter {
+  int n_modes = 0;
+  std::optional<double> flutter_speed;      ///< first hard crossing [m/s]; empty: none in the sweep
+  std::optional<double> flutter_frequency;  ///< [Hz]
+  int flutter_mode = -1;                    ///< structural mode of its branch (0-based)
+  Status status = Status::kSuccess;         ///< of the flutter solve
+};
+struct ModeConvergence {
+  std::vector<ModeCountFlutter> counts;  ///< the headline's count first, then the larger ones solved
+  std::optional<double> max_change;      ///< largest |V_f(n_i) / V_f(n_i-1) - 1| between consecutive counts
+  bool flagged = false;  ///< a change above `flag`, or flutter at one count and none at the next
+  bool settled = false;  ///< the last change is below `settled` (or no flutter at any count)
+  std::string summary;   ///< "V_f with 10/20/30 modes: 301.2 m/s (mode 3, 4.1 Hz) / none / ...", then the largest change and the flag
+};
+/// `headline` is the result at its own mode count (the caller's flutter solve, kept as is); the
+/// counts of `options` above it are solved with `structure` and `gaf` restricted to their first
+/// n modes (a count above the available modes is replaced once by all of them). Velocities,
+/// densities and the method come from `flutter`; crossings are classified by `classes`.
+/// Throws ArgumentError for invalid options or sizes.
+[[nodiscard]] ModeConvergence mode_convergence(const ModalStructure& structure, const GafTable& gaf,
+                                               const FlutterOptions& flutter, const ModeCountFlutter& headline,
+                                               const ModeConvergenceOptions& options,
+                                               const CrossingClassOptions& classes = {},
+                                               double min_frequency_hz = -std::numeric_limits<double>::infinity());
+
 /// The modal model restricted to some of its modes (in that order); empty: unchanged.
 [[nodiscard]] ModalModel select_modes(const ModalModel& model, const std::vector<int>& indices);
 

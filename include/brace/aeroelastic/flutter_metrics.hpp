@@ -15,6 +15,9 @@
 ///    band 0: off). A crossing whose g is still rising at the last point of the sweep is never
 ///    a hump by its peak alone (`rises_to_sweep_end`: the peak is not known);
 ///  - **hard** flutter is every other crossing;
+///  - a crossing is **on extrapolated Q(k)** when either branch point bracketing it took Q(k)
+///    from outside the table (FlutterPoint::extrapolated): it is flagged and never the headline
+///    (first_hard skips it), whatever its class;
 ///  - the criterion speed of a branch is the lowest V where its g rises through -criterion_damping
 ///    (default 0.03: MIL-A-8870C requires a total damping g >= 0.03 of the flutter modes up to the limit speed), by
 ///    linear interpolation between consecutive points, as a crossing of g = 0 is found; for the
@@ -48,6 +51,7 @@ struct ClassifiedCrossing {
   double peak_velocity = 0.0;                ///< where g_peak is [m/s]
   std::optional<double> restabilises_at;     ///< V_r [m/s]
   bool rises_to_sweep_end = false;           ///< no V_r and g_peak is the last point's
+  bool extrapolated = false;                 ///< a bracketing point's Q(k) is outside the table
   std::optional<double> criterion_velocity;  ///< this branch's criterion speed, at or below V_c [m/s]
   std::string description;                   ///< one line: class, peak, restabilisation
 };
@@ -58,7 +62,8 @@ struct FlutterMetrics {
   std::optional<double> criterion_velocity;   ///< lowest criterion speed over the branches [m/s]
   int criterion_branch = -1;
   double criterion_frequency_hz = 0.0;
-  /// The first hard crossing with frequency above `min_frequency_hz` (nullptr: none).
+  /// The first hard crossing with frequency above `min_frequency_hz` on tabulated Q(k)
+  /// (nullptr: none).
   [[nodiscard]] const ClassifiedCrossing* first_hard(double min_frequency_hz = -1e300) const;
 };
 

@@ -99,9 +99,16 @@ struct SbwConfiguration {
   double nonstructural_areal_density = 0.0;
   /// Where the non-structural wing mass is centred, as a fraction of the normal chord from the
   /// leading edge, in (0, 1); 0.5 (default): spread uniformly over the chord. Its own polar
-  /// inertia stays m c^2 / 12 (a uniform spread), moved with it. An unpublished input of the
-  /// seed's aircraft that a calibration may identify (brace calibrate).
+  /// inertia about that centre is m (r c)^2 with r = nonstructural_radius_of_gyration, moved
+  /// with it. An unpublished input of the seed's aircraft that a calibration may identify
+  /// (brace calibrate).
   double nonstructural_chord_position = 0.5;
+  /// Radius of gyration of the non-structural wing mass about its centre, as a fraction of the
+  /// normal chord, in (0, 0.5]; default 1/sqrt(12) = 0.2887 (a uniform spread over the chord).
+  /// Leading- and trailing-edge devices concentrate the mass at the chord's ends (two equal
+  /// masses at the LE and TE about the mid-chord: 0.5); it sets the wing's pitch inertia, hence
+  /// its torsion frequencies.
+  double nonstructural_radius_of_gyration = 0.28867513459481287;
   double strut_nonstructural_mass_per_length = 0.0;  ///< [kg/m], >= 0
   double fuel_mass = 0.0;                   ///< in the half wing's box [kg], >= 0 (0 at the reference condition)
   double fuel_outboard_eta = 0.85;          ///< fuel from the root to this y / half_span, in (root, 1]

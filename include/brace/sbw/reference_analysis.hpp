@@ -14,7 +14,8 @@
 ///  5. Generalized aerodynamic forces by the classic DLM (symmetric half model) at the Mach of
 ///     the analysis, and flutter by PK (and K) over a velocity sweep at the analysis altitude,
 ///     with and without the preload. The Mach is matched to the flutter speed (M = V_f / a,
-///     iterated) unless given.
+///     iterated) unless given. At that Mach, V_f with more modes (10, 20, 30: the mode-count
+///     check) on the Q(k) of the larger basis.
 /// SI units; velocities true airspeeds [m/s]; equivalent airspeeds with rho0 = 1.225 kg/m^3.
 /// Numerical trouble is in the statuses of each stage, never thrown.
 
@@ -29,6 +30,7 @@
 
 #include "brace/aero/unsteady_method.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/aeroelastic/trim.hpp"
 #include "brace/sbw/configuration.hpp"
@@ -62,6 +64,11 @@ struct ReferenceOptions {
   /// Hard flutter versus hump, and the damping criterion (aeroelastic/flutter_metrics.hpp): the
   /// flutter speed of a case is its first hard crossing; humps are listed beside it.
   aeroelastic::CrossingClassOptions crossing_classes;
+  /// Mode-count check of every flutter case (aeroelastic::mode_convergence; decision 4 of the
+  /// strut-braced wing issue): V_f at 10, 20 and 30 modes (stopping once the change is below
+  /// 1 %), flagged above 2 %. Counts at or below SbwConfiguration::n_modes are the headline
+  /// itself; empty mode_counts: not checked.
+  aeroelastic::ModeConvergenceOptions mode_convergence;
   /// Also trim with this 1 g strut force [N] (decision 1 of the strut-braced wing issue: the
   /// seed's P_s = 215,387 lbf is the MDO's design value, not a trim output): the gap and the
   /// slack load factor that deliver it are reported beside the seed's procedure. Empty: no.
@@ -89,6 +96,9 @@ struct FlutterCase {
   /// Energy shares and names of `modes` (structure/mode_energy.hpp; components wing, strut,
   /// offset beam).
   std::vector<structure::ModeEnergy> mode_energy;
+  /// V_f at SbwConfiguration::n_modes (the headline) and at the larger counts of
+  /// ReferenceOptions::mode_convergence, at the headline's Mach (empty: not checked).
+  std::optional<aeroelastic::ModeConvergence> mode_convergence;
   /// The Q(k) is valid at the flutter speed: the matched Mach was not capped (V_f / a <= limit).
   [[nodiscard]] bool aero_valid() const { return !mach_limited; }
 };

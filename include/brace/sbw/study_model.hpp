@@ -21,6 +21,7 @@
 ///   fuel.outboard_eta                fuel_outboard_eta [-]
 ///   wing.nonstructural_areal_density nonstructural_areal_density [kg/m^2]
 ///   wing.nonstructural_chord_position nonstructural_chord_position [-] (0.5: spread uniformly)
+///   wing.nonstructural_radius_of_gyration nonstructural_radius_of_gyration [-] (pitch inertia)
 ///   strut.nonstructural_mass_per_length strut_nonstructural_mass_per_length [kg/m]
 ///   wing.elastic_axis_fraction       elastic_axis_fraction [-]
 ///   wing.skin_scale                  multiplies every wing skin thickness t_d [-]
@@ -141,6 +142,7 @@ class StudyModel final : public study::ParameterisedModel {
   [[nodiscard]] const std::vector<study::ParameterInfo>& parameters() const override { return study_parameters(); }
   [[nodiscard]] std::optional<double> base_value(std::string_view name) const override;
   void check_output(std::string_view name) const override { check_study_output(name); }
+  [[nodiscard]] std::string output_unit(std::string_view name) const override;
   [[nodiscard]] std::string unavailable(std::string_view name) const override;
   [[nodiscard]] bool needs_reference_speed(std::string_view name) const override;
   /// The <case>.{flutter_*, divergence_speed, criterion_speed, first_crossing_speed, mach} outputs.

@@ -66,6 +66,9 @@ class ParameterisedModel {
   /// True for an aeroelastic answer (a flutter or divergence speed, ...): never a calibration
   /// target (calibration.hpp). The default: no output is.
   [[nodiscard]] virtual bool is_aeroelastic_output(std::string_view /*name*/) const { return false; }
+  /// The SI unit of output `name` ("Hz", "m/s", "N", "rad", "m", "1" = dimensionless), so that
+  /// input files may give target values with units. The default: "1".
+  [[nodiscard]] virtual std::string output_unit(std::string_view /*name*/) const { return "1"; }
   /// The outputs recorded when a study names none (`with_ratio`: a V_ref exists).
   [[nodiscard]] virtual std::vector<std::string> default_outputs(bool with_ratio) const = 0;
   /// The output of the base point that gives V_ref when a study takes it from the base.

@@ -97,6 +97,7 @@ void add_class(nlohmann::json& e, const aeroelastic::ClassifiedCrossing& c) {
   e["peak_velocity_m_s"] = c.peak_velocity;
   e["restabilises_at_m_s"] = c.restabilises_at ? nlohmann::json(*c.restabilises_at) : nlohmann::json();
   e["rises_to_sweep_end"] = c.rises_to_sweep_end;
+  e["extrapolated"] = c.extrapolated;
   e["criterion_velocity_m_s"] = c.criterion_velocity ? nlohmann::json(*c.criterion_velocity) : nlohmann::json();
   e["description"] = c.description;
 }

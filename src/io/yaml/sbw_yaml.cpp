@@ -218,9 +218,11 @@ sbw::SbwConfiguration read_sbw_configuration(const YamlView& root, ErrorCollecto
     r.quantity(*f, "diameter", D::kLength, c.fuselage_diameter);
   }
   if (auto m = r.map(root, "masses",
-                     {"nonstructural_areal_density", "nonstructural_chord_position", "fuel", "point_masses"})) {
+                     {"nonstructural_areal_density", "nonstructural_chord_position", "nonstructural_radius_of_gyration",
+                      "fuel", "point_masses"})) {
     r.number(*m, "nonstructural_areal_density", c.nonstructural_areal_density);
     r.number(*m, "nonstructural_chord_position", c.nonstructural_chord_position);
+    r.number(*m, "nonstructural_radius_of_gyration", c.nonstructural_radius_of_gyration);
     if (auto f = r.map(*m, "fuel", {"mass", "outboard_eta"})) {
       r.quantity(*f, "mass", D::kMass, c.fuel_mass);
       r.number(*f, "outboard_eta", c.fuel_outboard_eta);
@@ -359,6 +361,8 @@ std::string sbw_to_yaml(const sbw::SbwConfiguration& c) {
     << ", z: " << q(c.fuselage_junction_z, "m") << "}\n  diameter: " << q(c.fuselage_diameter, "m") << "\n";
   o << "masses:\n  nonstructural_areal_density: " << num(c.nonstructural_areal_density) << "   # [kg/m^2]\n"
     << "  nonstructural_chord_position: " << num(c.nonstructural_chord_position) << "   # fraction of the chord\n"
+    << "  nonstructural_radius_of_gyration: " << num(c.nonstructural_radius_of_gyration)
+    << "   # about its centre, fraction of the chord\n"
     << "  fuel: {mass: " << q(c.fuel_mass, "kg") << ", outboard_eta: " << num(c.fuel_outboard_eta) << "}\n"
     << "  point_masses:" << (c.point_masses.empty() ? " []" : "") << "\n";
   for (const auto& p : c.point_masses) {

@@ -15,6 +15,8 @@ Dimension dimension_of(const std::string& unit) {
   if (unit == "rad") return Dimension::kAngle;
   if (unit == "kg/m") return Dimension::kMassPerLength;
   if (unit == "Hz") return Dimension::kFrequency;
+  if (unit == "m/s") return Dimension::kVelocity;
+  if (unit == "N") return Dimension::kForce;
   // "kg/m^2" (no dimension of its own: a bare SI number) and "1"
   return Dimension::kDimensionless;
 }
@@ -36,8 +38,22 @@ std::vector<double> read_values(const YamlView& v, Dimension d) {
 
 void read_options(const YamlView& o, sbw::ReferenceOptions& r, ErrorCollector& errors) {
   o.check_keys({"velocities", "reduced_frequencies", "mach", "mach_iterations", "mach_quantum", "mach_limit",
-                "load_factor", "generator"},
+                "load_factor", "mode_counts", "generator"},
                errors);
+  errors.capture([&] {
+    if (auto v = o.find("mode_counts")) {
+      std::vector<int> counts;
+      for (const auto& e : v->elements()) counts.push_back(e.as<int>());
+      sbw::ReferenceOptions check;
+      check.mode_convergence.mode_counts = counts;
+      try {
+        check.mode_convergence.validate();
+      } catch (const ArgumentError& x) {
+        throw v->error(std::string(x.what()) + " (mode_counts: [] turns the mode-count check off)");
+      }
+      r.mode_convergence.mode_counts = counts;
+    }
+  });
   errors.capture([&] {
     if (auto v = o.find("velocities")) r.velocities = read_values(*v, Dimension::kVelocity);
   });
@@ -364,8 +380,7 @@ CalibrationInput read_calibration(const YamlDocument& doc, const std::filesystem
           throw e.at("output").error("'" + c.output +
                                      "' is an aeroelastic answer: never a calibration target (calibrate to "
                                      "frequencies or a buckling factor, predict the flutter speed)");
-        const bool frequency = c.output.find(".f") != std::string::npos;
-        c.value = e.at("value").as_quantity(frequency ? Dimension::kFrequency : Dimension::kDimensionless);
+        c.value = e.at("value").as_quantity(dimension_of(model->output_unit(c.output)));
         c.weight = e.optional<double>("weight", 1.0);
         c.source = e.optional<std::string>("source", "");
         if (!(c.weight > 0.0)) throw e.at("weight").error("weight must be > 0");

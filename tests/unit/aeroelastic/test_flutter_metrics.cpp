@@ -11,6 +11,7 @@
 #include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/core/error.hpp"
+#include "support/typical_section.hpp"
 
 namespace {
 using namespace brace::aeroelastic;
@@ -110,3 +111,99 @@ TEST(FlutterMetrics, ThresholdsDecide) {
 }
 
 }  // namespace
+
+// Decision 4 of the issue: a crossing whose bracketing points took Q(k) from outside the table
+// is flagged and never headlined; the next hard crossing on tabulated Q(k) is.
+TEST(FlutterMetrics, ACrossingOnExtrapolatedQkIsNeverTheHeadline) {
+  FlutterResult r = constructed();
+  for (auto& p : r.branches[1].points)  // mode 1's hard crossing at 350 m/s: extrapolated
+    if (p.velocity >= 340.0 && p.velocity <= 350.0) p.extrapolated = true;
+  const FlutterMetrics m = classify_crossings(r);
+  ASSERT_EQ(m.crossings.size(), 3u);
+  std::printf("%s\n", m.crossings[1].description.c_str());
+  EXPECT_TRUE(m.crossings[1].extrapolated);
+  EXPECT_EQ(m.crossings[1].kind, CrossingClass::kHard);
+  EXPECT_NE(m.crossings[1].description.find("on extrapolated Q(k)"), std::string::npos);
+  EXPECT_FALSE(m.crossings[0].extrapolated);
+  EXPECT_FALSE(m.crossings[2].extrapolated);
+  const CriticalCrossings x = critical_crossings(r);
+  ASSERT_TRUE(x.flutter.has_value());
+  EXPECT_NEAR(x.flutter->velocity, 400.0, 1e-9);  // mode 2's crossing, on tabulated Q(k)
+  EXPECT_EQ(x.flutter_mode, 2);
+}
+
+// The mode-count check (aeroelastic::mode_convergence) on the Theodorsen typical section (2
+// modes, the headline) extended by two added modes. Decoupled added modes cannot change the
+// answer: V_f is the headline's to the last digit and the check settles at the first added
+// count. An added mode coupled to the plunge through the stiffness moves V_f by more than 2 %:
+// flagged.
+namespace {
+struct Extended {
+  brace::aeroelastic::ModalStructure s;
+  brace::aeroelastic::GafTable gaf;
+};
+Extended extend(double coupling) {
+  const brace::test_support::TypicalSection ts;
+  const auto s2 = ts.structure();
+  const auto g2 = ts.table(brace::test_support::linspace(0.0, 3.0, 301));
+  Extended e;
+  const double m = ts.mass();
+  e.s.mass = Eigen::MatrixXd::Zero(4, 4);
+  e.s.stiffness = Eigen::MatrixXd::Zero(4, 4);
+  e.s.mass.topLeftCorner(2, 2) = s2.mass;
+  e.s.stiffness.topLeftCorner(2, 2) = s2.stiffness;
+  for (int i = 2; i < 4; ++i) {
+    e.s.mass(i, i) = m;
+    e.s.stiffness(i, i) = m * (1.5 + i) * (1.5 + i);  // 3.5 and 4.5 omega_alpha: above both
+  }
+  e.s.stiffness(0, 2) = e.s.stiffness(2, 0) = coupling * m;
+  e.gaf = g2;
+  for (auto& q : e.gaf.q) {
+    Eigen::MatrixXcd q4 = Eigen::MatrixXcd::Zero(4, 4);
+    q4.topLeftCorner(2, 2) = q;
+    q = q4;
+  }
+  return e;
+}
+}  // namespace
+
+TEST(ModeConvergence, DecoupledModesSettleAndACoupledOneIsFlagged) {
+  const brace::test_support::TypicalSection ts;
+  FlutterOptions fo;
+  fo.method = FlutterMethod::kPK;
+  fo.velocities = brace::test_support::linspace(0.5, 3.0, 251);
+  fo.densities = {ts.rho};
+  ModeConvergenceOptions mo;
+  mo.mode_counts = {2, 3, 4};
+  for (double coupling : {0.0, 0.6}) {
+    const Extended e = extend(coupling);
+    ModalStructure s2;
+    s2.mass = e.s.mass.topLeftCorner(2, 2);
+    s2.stiffness = e.s.stiffness.topLeftCorner(2, 2);
+    GafTable g2 = e.gaf;
+    for (auto& q : g2.q) q = Eigen::MatrixXcd(q.topLeftCorner(2, 2));
+    const CriticalCrossings h = critical_crossings(solve_flutter(s2, g2, fo));
+    ASSERT_TRUE(h.flutter.has_value());
+    ModeCountFlutter headline;
+    headline.n_modes = 2;
+    headline.flutter_speed = h.flutter->velocity;
+    headline.flutter_frequency = h.flutter->frequency_hz;
+    headline.flutter_mode = h.flutter_mode;
+    const ModeConvergence c = mode_convergence(e.s, e.gaf, fo, headline, mo);
+    std::printf("coupling %.1f: %s\n", coupling, c.summary.c_str());
+    ASSERT_GE(c.counts.size(), 2u);
+    ASSERT_TRUE(c.counts[1].flutter_speed.has_value());
+    if (coupling == 0.0) {
+      EXPECT_EQ(c.counts.size(), 2u);  // settled at 3 modes: 4 not solved
+      EXPECT_EQ(*c.counts[1].flutter_speed, *headline.flutter_speed);
+      EXPECT_TRUE(c.settled);
+      EXPECT_FALSE(c.flagged);
+    } else {
+      EXPECT_GT(*c.max_change, 0.02);
+      EXPECT_TRUE(c.flagged);
+      EXPECT_NE(c.summary.find("FLAGGED"), std::string::npos);
+    }
+  }
+  mo.mode_counts = {3, 3};
+  EXPECT_THROW((void)mode_convergence(extend(0.0).s, extend(0.0).gaf, fo, {}, mo), brace::ArgumentError);
+}

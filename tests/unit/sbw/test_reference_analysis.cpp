@@ -330,12 +330,46 @@ TEST(ReferenceAnalysis, StagesCanBeSwitchedOff) {
   EXPECT_THROW((void)run_reference_analysis(SbwConfiguration::seed_reference(), o), brace::ArgumentError);
 }
 
+// Decision 4 of the strut-braced wing issue: every flutter case carries V_f at its own mode count
+// (the headline, unchanged) and at the larger counts, with the flag when they differ by > 2 %.
+TEST(ReferenceAnalysis, EveryFlutterCaseCarriesTheModeCountCheck) {
+  ReferenceOptions o = coarse();
+  o.mode_convergence.mode_counts = {10, 20};
+  o.cantilever = false;
+  const ReferenceResult r = run_reference_analysis(SbwConfiguration::seed_reference(), o);
+  for (const FlutterCase* c : {&r.with_preload, &r.without_preload}) {
+    ASSERT_TRUE(c->mode_convergence.has_value()) << c->label;
+    const auto& mc = *c->mode_convergence;
+    std::printf("%s: %s\n", c->label.c_str(), mc.summary.c_str());
+    ASSERT_EQ(mc.counts.size(), 2u);
+    EXPECT_EQ(mc.counts[0].n_modes, 10);
+    EXPECT_EQ(mc.counts[1].n_modes, 20);
+    EXPECT_EQ(mc.counts[0].flutter_speed, c->flutter_speed);  // the headline itself
+    const bool both = mc.counts[0].flutter_speed && mc.counts[1].flutter_speed;
+    if (both) {
+      const double change = std::abs(*mc.counts[1].flutter_speed / *mc.counts[0].flutter_speed - 1.0);
+      EXPECT_DOUBLE_EQ(*mc.max_change, change);
+      EXPECT_EQ(mc.flagged, change > 0.02);
+    } else {
+      EXPECT_EQ(mc.flagged, mc.counts[0].flutter_speed.has_value() != mc.counts[1].flutter_speed.has_value());
+    }
+    EXPECT_NE(r.report().find("mode count: V_f with 10/20 modes"), std::string::npos);
+  }
+  o.mode_convergence.mode_counts = {};
+  const ReferenceResult off = run_reference_analysis(SbwConfiguration::seed_reference(), o);
+  EXPECT_FALSE(off.with_preload.mode_convergence.has_value());
+  EXPECT_EQ(off.with_preload.flutter_speed, r.with_preload.flutter_speed);
+}
+
 TEST(ReferenceAnalysis, BadOptionsAreErrors) {
   ReferenceOptions o;
   o.velocities = {100.0, 90.0};
   EXPECT_THROW((void)run_reference_analysis(SbwConfiguration::seed_reference(), o), brace::ArgumentError);
   o = {};
   o.mach = 1.2;
+  EXPECT_THROW((void)run_reference_analysis(SbwConfiguration::seed_reference(), o), brace::ArgumentError);
+  o = {};
+  o.mode_convergence.mode_counts = {20, 10};
   EXPECT_THROW((void)run_reference_analysis(SbwConfiguration::seed_reference(), o), brace::ArgumentError);
 }
 

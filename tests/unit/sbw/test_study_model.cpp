@@ -82,3 +82,40 @@ TEST(Parameters, FuelFractionOneIsTheFullSparBoxPrism) {
 }
 
 }  // namespace
+
+namespace {
+brace::structure::ModeEnergy energy(double f, double wing_kinetic, double vertical, double in_plane, double torsion) {
+  brace::structure::ModeEnergy e;
+  e.frequency_hz = f;
+  e.strain.vertical_bending = vertical;
+  e.strain.in_plane_bending = in_plane;
+  e.strain.torsion = torsion;
+  e.strain.axial = 1.0 - vertical - in_plane - torsion;
+  e.components = {{"wing", wing_kinetic, wing_kinetic}, {"strut", 1.0 - wing_kinetic, 1.0 - wing_kinetic}};
+  return e;
+}
+}  // namespace
+
+// Targets paired by mode type (issue "the strut-braced wing answer"): <case>.vertical_f<i>,
+// in_plane_f<i>, torsion_f<i> are the i-th wing modes of that class, strut modes skipped, on
+// mode energies built by hand (classes known by construction).
+TEST(Outputs, ModeClassFrequenciesSkipStrutModesAndCountByClass) {
+  ReferenceResult r;
+  r.with_preload.mode_energy = {energy(1.9, 0.2, 0.9, 0.05, 0.0),   // strut vertical: skipped
+                                energy(2.2, 0.8, 0.7, 0.2, 0.05),   // wing vertical 1
+                                energy(3.7, 0.9, 0.3, 0.6, 0.05),   // wing in-plane 1
+                                energy(4.8, 0.7, 0.8, 0.1, 0.05),   // wing vertical 2
+                                energy(9.2, 0.9, 0.2, 0.1, 0.6)};   // wing torsion 1
+  for (const char* n : {"with_pkg.vertical_f1", "without_pkg.torsion_f2", "cantilever.in_plane_f10"})
+    EXPECT_NO_THROW(check_study_output(n)) << n;
+  for (const char* n : {"with_pkg.torsion_f0", "with_pkg.torsion_g1", "with_pkg.vertical_"})
+    EXPECT_THROW(check_study_output(n), brace::ArgumentError) << n;
+  EXPECT_EQ(*extract_output(r, "with_pkg.vertical_f1", {}).value, 2.2);
+  EXPECT_EQ(*extract_output(r, "with_pkg.vertical_f2", {}).value, 4.8);
+  EXPECT_EQ(*extract_output(r, "with_pkg.in_plane_f1", {}).value, 3.7);
+  EXPECT_EQ(*extract_output(r, "with_pkg.torsion_f1", {}).value, 9.2);
+  const auto missing = extract_output(r, "with_pkg.torsion_f2", {});
+  EXPECT_FALSE(missing.value.has_value());
+  std::printf("%s\n", missing.missing.c_str());
+  EXPECT_NE(missing.missing.find("only 1 wing torsion mode(s) among the 5 computed"), std::string::npos);
+}

@@ -18,5 +18,6 @@ inline brace::sbw::ReferenceOptions small_reference_options() {
   o.mach = 0.5;
   o.k_method = false;
   o.cantilever = false;
+  o.mode_convergence.mode_counts = {};  // the check has its own tests; these test the runner
   return o;
 }

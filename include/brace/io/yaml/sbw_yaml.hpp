@@ -20,7 +20,8 @@
 ///           nonstructural_mass_per_length},
 ///   fuselage: {junction: {x, y, z}, diameter},
 ///   masses: {nonstructural_areal_density (kg/m^2, a bare SI number), nonstructural_chord_position
-///            (fraction of the chord, 0.5 = spread uniformly), fuel: {mass, outboard_eta},
+///            (fraction of the chord, 0.5 = spread uniformly), nonstructural_radius_of_gyration
+///            (about that centre, fraction of the chord, 0.2887 = uniform), fuel: {mass, outboard_eta},
 ///            point_masses: [{name, eta, mass, offset: [x, y, z], inertia: [9 values, row-major]}]},
 ///   aircraft: {gross_weight (force), reference_area, cruise_mach, cruise_altitude, slack_load_factor,
 ///             strut_force_target (force, or "none": the 1 g strut force the trim solves the gap for)},
