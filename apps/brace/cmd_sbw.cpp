@@ -65,6 +65,7 @@ nlohmann::json case_json(const sbw::FlutterCase& c) {
   j["crossings"] = m["crossings"];
   j["first_hard_flutter"] = m["first_hard_flutter"];
   j["damping_criterion"] = m["damping_criterion"];
+  j["mode_convergence"] = c.mode_convergence ? io::mode_convergence_to_json(*c.mode_convergence) : nlohmann::json();
   return j;
 }
 

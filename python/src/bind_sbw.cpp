@@ -69,6 +69,23 @@ py::object case_to_py(const sbw::FlutterCase& c) {
   d["mode_energy"] = names;
   d["criterion_damping"] = c.metrics.criterion_damping;
   d["criterion_velocity"] = optional_double(c.metrics.criterion_velocity);
+  if (c.mode_convergence) {
+    py::list counts;
+    for (const auto& n : c.mode_convergence->counts) {
+      py::dict e;
+      e["n_modes"] = n.n_modes, e["flutter_speed"] = optional_double(n.flutter_speed);
+      e["flutter_frequency"] = optional_double(n.flutter_frequency);
+      e["flutter_mode"] = n.flutter_speed ? py::object(py::int_(n.flutter_mode + 1)) : py::object(py::none());
+      counts.append(e);
+    }
+    py::dict mc;
+    mc["counts"] = counts, mc["max_change"] = optional_double(c.mode_convergence->max_change);
+    mc["flagged"] = c.mode_convergence->flagged, mc["settled"] = c.mode_convergence->settled;
+    mc["summary"] = c.mode_convergence->summary;
+    d["mode_convergence"] = mc;
+  } else {
+    d["mode_convergence"] = py::none();
+  }
   return make("SbwFlutterCase", d);
 }
 

@@ -296,7 +296,7 @@ ModeConvergence mode_convergence(const ModalStructure& structure, const GafTable
                                  format_g(*c.flutter_frequency, 4) + " Hz)"
                            : std::string("none"));
   }
-  out.summary = "V_f with " + ns + " modes: " + vs;
+  out.summary = "V_f with " + ns + " modes: " + vs + " (Q(k) at M " + format_g(gaf.mach, 4) + ")";
   if (out.max_change) out.summary += " (max change " + format_g(100.0 * *out.max_change, 3) + " %)";
   if (out.flagged)
     out.summary += " -- FLAGGED: the flutter speed changes by more than " + format_g(100.0 * options.flag, 3) +

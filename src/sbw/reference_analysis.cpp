@@ -416,6 +416,8 @@ std::string ReferenceResult::report() const {
          << " hump(s) below)";
     }
     if (c.divergence_speed) os << "; divergence " << *c.divergence_speed << " m/s";
+    if (c.mode_convergence && c.mode_convergence->flagged)
+      os << " -- MODE COUNT NOT CONVERGED (the mode-count line below)";
     os << "\n";
     std::string humps, extrapolated;
     for (const auto& h : c.metrics.crossings) {

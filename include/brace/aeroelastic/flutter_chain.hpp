@@ -191,7 +191,8 @@ struct ModeConvergence {
 /// counts of `options` above it are solved with `structure` and `gaf` restricted to their first
 /// n modes (a count above the available modes is replaced once by all of them). Velocities,
 /// densities and the method come from `flutter`; crossings are classified by `classes`.
-/// Throws ArgumentError for invalid options or sizes.
+/// The Mach is the table's (the caller's headline Mach: not re-matched for the larger counts;
+/// the summary names it). Throws ArgumentError for invalid options or sizes.
 [[nodiscard]] ModeConvergence mode_convergence(const ModalStructure& structure, const GafTable& gaf,
                                                const FlutterOptions& flutter, const ModeCountFlutter& headline,
                                                const ModeConvergenceOptions& options,

@@ -110,7 +110,7 @@ nlohmann::json flutter_metrics_to_json(const aeroelastic::FlutterMetrics& m, con
   for (const auto& c : m.crossings) {
     nlohmann::json e = crossing_json(c.crossing, mode_of(c.mode));
     add_class(e, c);
-    if (first.is_null() && c.kind == aeroelastic::CrossingClass::kHard) first = e;
+    if (first.is_null() && c.kind == aeroelastic::CrossingClass::kHard && !c.extrapolated) first = e;
     xs.push_back(e);
   }
   nlohmann::json crit{{"g", m.criterion_damping}};
@@ -118,6 +118,22 @@ nlohmann::json flutter_metrics_to_json(const aeroelastic::FlutterMetrics& m, con
   crit["branch"] = m.criterion_branch >= 0 ? nlohmann::json(m.criterion_branch + 1) : nlohmann::json();
   crit["frequency_hz"] = m.criterion_velocity ? nlohmann::json(m.criterion_frequency_hz) : nlohmann::json();
   return {{"crossings", xs}, {"first_hard_flutter", first}, {"damping_criterion", crit}};
+}
+
+nlohmann::json mode_convergence_to_json(const aeroelastic::ModeConvergence& c) {
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  nlohmann::json counts = nlohmann::json::array();
+  for (const auto& n : c.counts)
+    counts.push_back({{"n_modes", n.n_modes},
+                      {"flutter_speed_m_s", opt(n.flutter_speed)},
+                      {"flutter_frequency_hz", opt(n.flutter_frequency)},
+                      {"flutter_mode", n.flutter_speed ? nlohmann::json(n.flutter_mode + 1) : nlohmann::json()},
+                      {"status", std::string(to_string(n.status))}});
+  return {{"counts", counts},
+          {"max_change", opt(c.max_change)},
+          {"flagged", c.flagged},
+          {"settled", c.settled},
+          {"summary", c.summary}};
 }
 
 nlohmann::json flutter_case_to_json(const FlutterCase& c) {

@@ -17,6 +17,7 @@
 
 #include "brace/aeroelastic/divergence.hpp"
 #include "brace/aeroelastic/flutter.hpp"
+#include "brace/aeroelastic/flutter_chain.hpp"
 #include "brace/aeroelastic/flutter_metrics.hpp"
 #include "brace/io/results/results.hpp"
 #include "brace/structure/model.hpp"
@@ -42,8 +43,8 @@ struct FlutterCase {
 /// status, message, report, notes, rational_fit_error, crossings: [{kind, branch (1-based), mode,
 /// velocity_m_s, eas_m_s, density_kg_m3, frequency_hz, reduced_frequency, and for flutter
 /// crossings class ("hard" / "hump"), peak_damping_g, peak_velocity_m_s, restabilises_at_m_s,
-/// rises_to_sweep_end, criterion_velocity_m_s}], first_hard_flutter (the first hard crossing's
-/// entry or null), damping_criterion {g, velocity_m_s, branch, frequency_hz} (default classes of
+/// rises_to_sweep_end, extrapolated, criterion_velocity_m_s}], first_hard_flutter (the first
+/// hard crossing on tabulated Q(k), its entry or null), damping_criterion {g, velocity_m_s, branch, frequency_hz} (default classes of
 /// aeroelastic/flutter_metrics.hpp), branches: [{branch,
 /// mode, velocity_m_s: [...], eas_m_s, density_kg_m3, reduced_frequency, frequency_hz, damping_g,
 /// p_re, p_im, converged, real_root, extrapolated}]} (branch arrays: one entry per point, in
@@ -54,6 +55,11 @@ struct FlutterCase {
 /// damping_criterion}); `mode_of` maps a branch's 0-based mode index to the reported number.
 [[nodiscard]] nlohmann::json flutter_metrics_to_json(const aeroelastic::FlutterMetrics& metrics,
                                                      const std::function<int(int)>& mode_of);
+
+/// The mode-count check (aeroelastic::mode_convergence): {counts: [{n_modes, flutter_speed_m_s,
+/// flutter_frequency_hz, flutter_mode (1-based), status}], max_change, flagged, settled,
+/// summary}; absent values are null.
+[[nodiscard]] nlohmann::json mode_convergence_to_json(const aeroelastic::ModeConvergence& c);
 
 /// {mach, status, message, dynamic_pressures_pa, speeds: [{density_kg_m3, velocity_m_s}]} with
 /// the divergence speed sqrt(2 q_D / rho) of the lowest root at each density.
