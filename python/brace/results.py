@@ -411,13 +411,17 @@ class SbwFlutterCase:
     aero_valid: bool = True                           #: the matched Mach was not capped
     #: every PK flutter crossing classified: dicts {class ("hard" / "hump"), mode, branch, velocity,
     #: frequency_hz, peak_damping, peak_velocity, restabilises_at, rises_to_sweep_end,
-    #: criterion_velocity, description} (aeroelastic/flutter_metrics.hpp)
+    #: extrapolated, criterion_velocity, description} (aeroelastic/flutter_metrics.hpp)
     crossings: List[dict] = field(default_factory=list)
     criterion_damping: float = 0.03                   #: MIL-A-8870C damping margin g
     criterion_velocity: Optional[float] = None        #: where a branch's g rises through -criterion [m/s]
     #: per mode: {mode (0-based), frequency_hz, name, kinetic / strain: {axial, torsion,
     #: vertical_bending, in_plane_bending, other}, components: {name: (kinetic, strain)}}
     mode_energy: List[dict] = field(default_factory=list)
+    #: the mode-count check (ReferenceOptions.mode_counts): {counts: [{n_modes, flutter_speed,
+    #: flutter_frequency, flutter_mode (1-based)}], max_change, flagged, settled, summary}; None
+    #: when not run
+    mode_convergence: Optional[dict] = None
 
 
 @dataclass

@@ -256,6 +256,10 @@ void bind_sbw(py::module_& m) {
       .rw("run_trim", &ReferenceOptions::run_trim, "trim at cruise (without it: no preload, no strut force)")
       .rw("run_buckling", &ReferenceOptions::run_buckling, "buckling factor of the trimmed forces")
       .rw("run_flutter", &ReferenceOptions::run_flutter, "GAF + flutter (modes are always computed)")
+      .prop(
+          "mode_counts", [](const ReferenceOptions& o) { return o.mode_convergence.mode_counts; },
+          [](ReferenceOptions& o, const std::vector<int>& v) { o.mode_convergence.mode_counts = v; },
+          "the mode-count check: V_f at these numbers of modes (default [10, 20, 30]; []: off)")
       .done()
       .def("validate", &ReferenceOptions::validate);
 

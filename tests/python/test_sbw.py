@@ -17,6 +17,8 @@ def fast_options():
     o.generator = g
     o.velocities = [40.0 + 10.0 * i for i in range(47)]
     o.reduced_frequencies = [0.0, 0.05, 0.1, 0.2, 0.35, 0.5, 0.8, 1.2]
+    o.mode_counts = [10, 20]
+    assert sbw.ReferenceOptions(mode_counts=[]).mode_counts == []
     return o
 
 
@@ -52,6 +54,10 @@ def test_reference_analysis_fast(tmp_path):
     assert wp.pk.branches and wp.pk.status in ("success", "no_solution", "not_converged")
     if wp.flutter_speed is not None:
         assert 40.0 <= wp.flutter_speed <= 500.0
+    # the mode-count check (options.mode_counts, here [10, 20]): the headline's count first
+    mc = wp.mode_convergence
+    assert mc is not None and [c["n_modes"] for c in mc["counts"]] == [10, 20]
+    assert mc["counts"][0]["flutter_speed"] == wp.flutter_speed and "V_f with 10/20 modes" in mc["summary"]
     assert r.model.n_nodes > 0 and r.wing_nodes
     brace.plot.mode_shape(r.model, wp.modes, which=(0, 1), component="z", along="y", nodes=r.wing_nodes,
                           path=tmp_path / "sbw_modes.png")
