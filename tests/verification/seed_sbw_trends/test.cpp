@@ -6,6 +6,8 @@
 // Mach 0.85 (the seed does not say which Mach its sweeps used), sea level, zero fuel, 10 modes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -138,4 +140,86 @@ TEST(SeedSbwTrends, LongerOffsetBeamLowersTheFlutterSpeedAtTheReferenceJunction)
   for (std::size_t i = 1; i < rows.size(); ++i)
     EXPECT_LT(rows[i].with, rows[i - 1].with) << "offset " << h[i - 1] << " -> " << h[i] << " m";
   (void)sweep("offset (not asserted)", {"strut.junction.span_fraction", "strut.offset_length"}, {{0.56, 1.0}, h});
+}
+
+// Decisions 2 and 3 of the issue "the strut-braced wing answer", on a converged modal basis.
+// The seed (Sec. 5.7, Fig. 5.9) says the P Kg flutter speed "drops faster" for junctions beyond
+// 0.8, is "identical" for inboard junctions and "almost always" below the one without. No law
+// makes V_f fall always (Courant-Fischer: compressed members lower every frequency, tensioned
+// ones raise every one; ReferenceAnalysis.CompressedMembersLowerAndTensionedMembersRaiseEvery-
+// Frequency), so the laws asserted are the issue's, fixed before the run:
+//  (a) junction >= 0.8: V_with < V_without by more than the mode-count band (the larger
+//      relative change of V_f between 20 and 30 modes of the two cases);
+//  (b) junction <= 0.3: |V_with / V_without - 1| <= 1.5 %;
+//  (c) at least 80 % of the sweep 0.1 .. 1.0 has V_with <= 1.005 V_without;
+//  (d) the reduction 1 - V_with / V_without grows from 0.8 to 0.9 to 1.0, and the tip's exceeds
+//      the largest of the junctions inboard of 0.8.
+// Every point where V_with > V_without is explained in the output by the frequency shift P Kg
+// gives the fluttering mode. Model: the coarse fidelity, 20 modes in the headline, the check at
+// 20 and 30, Mach 0.85, sea level.
+TEST(SeedSbwTrends, DecisionsTwoAndThreeOnAConvergedModalBasis) {
+  sbw::ReferenceOptions o = coarse_options();
+  o.mode_convergence.mode_counts = {20, 30};
+  sbw::SbwConfiguration base = sbw::SbwConfiguration::seed_reference();
+  base.n_modes = 20;
+  study::Study s;
+  s.name = "decisions 2 and 3";
+  s.model = std::make_shared<sbw::StudyModel>(base, o);
+  std::vector<double> etas;
+  for (int i = 1; i <= 10; ++i) etas.push_back(0.1 * i);
+  s.sample = study::grid_sample({"strut.junction.span_fraction"}, {etas});
+  s.outputs = {"with_pkg.flutter_speed",     "without_pkg.flutter_speed",     "with_pkg.flutter_mode",
+               "without_pkg.flutter_mode",   "with_pkg.mode_count_change",    "without_pkg.mode_count_change"};
+  for (int i = 1; i <= 20; ++i) {
+    s.outputs.push_back("with_pkg.f" + std::to_string(i));
+    s.outputs.push_back("without_pkg.f" + std::to_string(i));
+  }
+  study::RunnerOptions ro;
+  ro.threads = 2;
+  const study::StudyResult r = study::run_study(s, ro);
+  ASSERT_TRUE(r.complete);
+  ASSERT_EQ(r.points.size(), etas.size());
+  int below_bound = 0;
+  double largest_inboard = -1e300;
+  std::vector<double> reduction(etas.size());
+  std::vector<double> with_all;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const auto& p = r.points[i];
+    for (std::size_t j = 0; j < 6; ++j)
+      ASSERT_TRUE(p.outputs[j].has_value()) << "junction " << etas[i] << ": " << s.outputs[j] << " " << p.reason;
+    const double with = *p.outputs[0], without = *p.outputs[1];
+    const int mode_with = static_cast<int>(*p.outputs[2]), mode_without = static_cast<int>(*p.outputs[3]);
+    const double band = std::max(*p.outputs[4], *p.outputs[5]);
+    with_all.push_back(with);
+    reduction[i] = 1.0 - with / without;
+    std::printf("junction %.1f: V_f with P Kg %.9g m/s (mode %d), without %.9g m/s (mode %d), change %+.4f %%, "
+                "mode-count band %.4f %%\n",
+                etas[i], with, mode_with, without, mode_without, -100.0 * reduction[i], 100.0 * band);
+    if (with > without) {
+      // the exception's cause: how P Kg moves the natural frequency of the fluttering mode
+      const auto m = static_cast<std::size_t>(mode_with - 1);
+      const double f_with = *p.outputs[6 + 2 * m], f_without = *p.outputs[7 + 2 * m];
+      std::printf("  above: mode %d, the fluttering one, is at %.6g Hz with P Kg against %.6g Hz without (%+.3f %%)%s\n",
+                  mode_with, f_with, f_without, 100.0 * (f_with / f_without - 1.0),
+                  f_with > f_without ? ": the strut's tension stiffens it more than the inner wing's compression "
+                                       "softens it"
+                                     : "");
+    }
+    if (with <= 1.005 * without) ++below_bound;
+    if (etas[i] >= 0.8 - 1e-9) EXPECT_LT(with, without * (1.0 - band)) << "(a) junction " << etas[i];
+    if (etas[i] <= 0.3 + 1e-9) EXPECT_LE(std::abs(with / without - 1.0), 0.015) << "(b) junction " << etas[i];
+    if (etas[i] < 0.8 - 1e-9) largest_inboard = std::max(largest_inboard, reduction[i]);
+  }
+  const double fraction = static_cast<double>(below_bound) / static_cast<double>(etas.size());
+  std::printf("(c) %d of %zu junctions (%.0f %%) have V_with <= 1.005 V_without\n", below_bound, etas.size(),
+              100.0 * fraction);
+  EXPECT_GE(fraction, 0.8);
+  EXPECT_GT(reduction[8], reduction[7]) << "(d) 0.8 -> 0.9";
+  EXPECT_GT(reduction[9], reduction[8]) << "(d) 0.9 -> 1.0";
+  EXPECT_GT(reduction[9], largest_inboard) << "(d) the tip against the largest inboard reduction";
+  std::printf("(d) reduction 0.8 / 0.9 / 1.0: %.4f / %.4f / %.4f %%, largest inboard %.4f %%\n",
+              100.0 * reduction[7], 100.0 * reduction[8], 100.0 * reduction[9], 100.0 * largest_inboard);
+  brace::verification::record("seed_sbw_trends", "V_f(junction 1.0) / V_f(junction 0.5), with P Kg, 20 modes",
+                              "Sulaeman 2001 Sec. 5.7 / Fig. 5.9 (\"almost one third\")", 1.0 / 3.0,
+                              with_all[9] / with_all[4], brace::verification::reported());
 }
