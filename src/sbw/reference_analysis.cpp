@@ -223,7 +223,6 @@ void solve_matched(FlutterCase& c, const SbwModel& m, const structure::ModesResu
   headline.status = c.pk.status;
   c.mode_convergence = aeroelastic::mode_convergence(big.model.structure, gaf, pk_options(o, rho), headline,
                                                      o.mode_convergence, o.crossing_classes);
-  if (c.mode_convergence->flagged) out.notes.push_back(c.label + ": " + c.mode_convergence->summary);
 }
 
 }  // namespace
