@@ -107,25 +107,69 @@ TEST(SeedSbwTrends, OutboardOfPoint8TheFlutterSpeedFallsAndTheCompressiveForceCo
 
 // Seed Fig. 2.14: "the strut support at the rear spar gives the lowest flutter speed ... the
 // front spar gives the highest flutter speed, or at least the same as ... the elastic axis".
-// Holds on this model at 0.8 and 0.9 of the span (asserted); at 0.69 and at the tip it does not
-// (printed; README.md).
+// Compared like with like (decision 3 of the issue "the strut-braced wing answer"): Fig. 2.14 is
+// the chapter-2 model's, without P Kg and with the 3.17 ft offset of Sec. 2.4; here the beam model
+// with those, 20 modes and the mode-count check at 30. The rule, fixed before the run: at a
+// junction the order V_front >= V_axis > V_rear is asserted only when the three attachments
+// flutter on the same mode and each is converged in the mode count (V_f at 20 and 30 modes
+// within 2 %); V_front may fall short of V_axis by the larger mode-count band of the two ("at
+// least the same"). Every other junction is printed with its numbers (README.md).
 TEST(SeedSbwTrends, FrontSparAttachmentAboveElasticAxisAboveRearSpar) {
-  const sbw::SbwConfiguration base = sbw::SbwConfiguration::seed_reference();
+  sbw::SbwConfiguration base = sbw::SbwConfiguration::seed_reference();
+  base.offset_length = 3.17 * 0.3048;  // Sec. 2.4
+  base.n_modes = 20;
   const double front = base.wing_box.front_spar, rear = base.wing_box.rear_spar;
+  sbw::ReferenceOptions o = coarse_options();
+  o.mode_convergence.mode_counts = {20, 30};
   // the elastic axis of the generated wing (a line of constant chord fraction: the attachment
   // at this fraction needs no rigid arm)
-  const double axis = sbw::build_sbw_model(base, coarse_options().generator).elastic_axis_fraction;
-  std::printf("front spar %.6g c, elastic axis %.9g c, rear spar %.6g c\n", front, axis, rear);
-  const auto asserted = sweep("chordwise", {"strut.junction.span_fraction", "strut.junction.chord_position"},
-                              {{0.8, 0.9}, {front, axis, rear}});
-  ASSERT_EQ(asserted.size(), 6u);
-  for (std::size_t s = 0; s < 2; ++s) {
-    const Row &f = asserted[3 * s], &e = asserted[3 * s + 1], &r = asserted[3 * s + 2];
-    EXPECT_GE(f.with, e.with) << "junction " << f.x[0];
-    EXPECT_GT(e.with, r.with) << "junction " << f.x[0];
+  const double axis = sbw::build_sbw_model(base, o.generator).elastic_axis_fraction;
+  std::printf("front spar %.6g c, elastic axis %.9g c, rear spar %.6g c; offset 3.17 ft, no P Kg, 20 modes\n", front,
+              axis, rear);
+  study::Study s;
+  s.name = "Fig. 2.14";
+  s.model = std::make_shared<sbw::StudyModel>(base, o);
+  const std::vector<double> etas{0.69, 0.8, 0.9, 1.0};
+  s.sample = study::grid_sample({"strut.junction.span_fraction", "strut.junction.chord_position"},
+                                {etas, {front, axis, rear}});
+  s.outputs = {"without_pkg.flutter_speed", "without_pkg.flutter_mode", "without_pkg.mode_count_change"};
+  study::RunnerOptions ro;
+  ro.threads = 2;
+  const study::StudyResult r = study::run_study(s, ro);
+  ASSERT_TRUE(r.complete);
+  ASSERT_EQ(r.points.size(), 12u);
+  int asserted = 0;
+  for (std::size_t j = 0; j < etas.size(); ++j) {
+    double v[3] = {0, 0, 0}, band[3] = {0, 0, 0};
+    int mode[3] = {0, 0, 0};
+    bool complete = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const auto& p = r.points[3 * j + a];
+      complete = complete && p.outputs[0] && p.outputs[1] && p.outputs[2];
+      if (!complete) {
+        std::printf("junction %.2f: attachment %zu has no converged flutter answer (%s)\n", etas[j], a,
+                    p.reason.c_str());
+        break;
+      }
+      v[a] = *p.outputs[0];
+      mode[a] = static_cast<int>(*p.outputs[1]);
+      band[a] = *p.outputs[2];
+    }
+    if (!complete) continue;
+    const bool same_mode = mode[0] == mode[1] && mode[1] == mode[2];
+    const bool converged = band[0] <= 0.02 && band[1] <= 0.02 && band[2] <= 0.02;
+    const bool check = same_mode && converged;
+    std::printf("junction %.2f: V_f front %.9g (mode %d, band %.3f %%), axis %.9g (mode %d, %.3f %%), rear %.9g "
+                "(mode %d, %.3f %%) m/s: %s\n",
+                etas[j], v[0], mode[0], 100 * band[0], v[1], mode[1], 100 * band[1], v[2], mode[2], 100 * band[2],
+                check ? "asserted" : same_mode ? "not asserted (not converged in the mode count)"
+                                                : "not asserted (the critical mode differs)");
+    if (!check) continue;
+    ++asserted;
+    EXPECT_GE(v[0], v[1] * (1.0 - std::max(band[0], band[1]))) << "front >= axis at junction " << etas[j];
+    EXPECT_GT(v[1], v[2]) << "axis > rear at junction " << etas[j];
   }
-  (void)sweep("chordwise (not asserted)", {"strut.junction.span_fraction", "strut.junction.chord_position"},
-              {{0.69, 1.0}, {front, axis, rear}});
+  std::printf("the ordering was asserted at %d of %zu junctions\n", asserted, etas.size());
 }
 
 // Seed Figs 2.15 and 5.10: "the flutter speed decreases as the length of the offset beam
