@@ -102,3 +102,25 @@ optons: {}
 }
 
 }  // namespace
+
+// Every example study file reads and validates (the long ones are run by users, not by the
+// tests: examples/studies/seed_uncertainty.yaml is 200 reference analyses): its parameters,
+// sample, outputs and options as the header comments state them.
+TEST(StudyYaml, EveryExampleStudyFileReads) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(BRACE_SOURCE_DIR "/examples/studies")) {
+    if (e.path().extension() != ".yaml") continue;
+    const auto in = io::read_study_yaml_file(e.path());
+    EXPECT_NO_THROW(in.study.validate()) << e.path();
+    EXPECT_GT(in.study.sample.points.size(), 0u) << e.path();
+    std::printf("%s: %zu points, %zu outputs\n", e.path().filename().c_str(), in.study.sample.points.size(),
+                in.study.outputs.size());
+    ++n;
+  }
+  EXPECT_GE(n, 5);
+  const auto u = io::read_study_yaml_file(BRACE_SOURCE_DIR "/examples/studies/seed_uncertainty.yaml");
+  EXPECT_EQ(u.study.sample.points.size(), 200u);
+  EXPECT_EQ(u.study.sample.names.size(), 8u);
+  EXPECT_EQ(u.sbw_model->base.n_modes, 20);
+  EXPECT_TRUE(u.sbw_model->options.mode_convergence.mode_counts.empty());
+}
