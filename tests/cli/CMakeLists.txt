@@ -130,6 +130,13 @@ brace_cli_test(error_flutter_unknown_member 2 "flutter_unknown_member\\.yaml:29:
                ${BRACE_EXE} flutter ${IN}/flutter_unknown_member.yaml -o bad_error_flutter_unknown_member)
 brace_cli_test(error_flutter_unknown_key 2 "flutter_unknown_key\\.yaml:39:[0-9]+: aeroelastic\\.flutter\\[0\\]\\.velocites: unknown key 'velocites', did you mean 'velocities'"
                ${BRACE_EXE} flutter ${IN}/flutter_unknown_key.yaml -o bad_error_flutter_unknown_key)
+# issue 19 item 1: a free-free YAML model is refused with its rigid-body modes named (it used to
+# report "flutter" of a rigid-body root at f = 3.8e-11 Hz), and no result files are written
+brace_cli_test(error_flutter_free_free 2 "6 of the 10 modes are rigid-body modes \\(mode\\(s\\) 1, 2, 3, 4, 5, 6.*no supports \\(free-free\\)"
+               ${BRACE_EXE} flutter ${IN}/goland_free_free.yaml -o bad_error_flutter_free_free)
+brace_cli_test(error_flutter_free_free_no_files 1 "bad_error_flutter_free_free"
+               ${CMAKE_COMMAND} -E cat bad_error_flutter_free_free/flutter.json)
+set_tests_properties(cli.error_flutter_free_free_no_files PROPERTIES DEPENDS cli.error_flutter_free_free)
 brace_cli_test(error_flutter_no_section 2 "no 'aeroelastic' section" ${BRACE_EXE} flutter ${EX}/rectangular_wing_unsteady.yaml -o bad_error_flutter_no_section)
 
 # Output locations that cannot be written are refused before any computation, exit 8 (issue 19

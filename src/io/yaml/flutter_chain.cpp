@@ -104,6 +104,33 @@ void modes_from_structure(const AeroelasticInput& ae, const geometry::Mesh& mesh
     throw located(ae.modes.location, ae.source,
                   fmt::format("modes: {} modes requested but the structure gives {} ({}: {})", needed, n_got,
                               brace::to_string(modes.status), modes.message));
+  // Issue 19 item 1: rigid-body modes (zero frequency within the solver's model-scaled
+  // tolerance, ModesOptions::rigid_body_fraction) have no place in a flutter model of a
+  // supported structure: their roots hover about p = 0 and every sign change of their
+  // rounding-level damping would be a "crossing". A YAML model has no SUPORT (a NASTRAN deck
+  // does: brace nastran), so it is refused with the modes named.
+  {
+    std::vector<int> rigid;
+    for (int i = 0; i < n_got; ++i)
+      if (modes.rigid_body[static_cast<std::size_t>(i)]) rigid.push_back(i);
+    if (!rigid.empty()) {
+      std::string list;
+      double f_max = 0.0;
+      for (int i : rigid) {
+        list += (list.empty() ? "" : ", ") + std::to_string(i + 1);
+        f_max = std::max(f_max, std::abs(modes.frequency_hz[i]));
+      }
+      throw located(
+          ae.modes.location, ae.source,
+          fmt::format("modes: {} of the {} modes are rigid-body modes (mode(s) {}, |f| <= {:.3g} Hz): {}; a flutter "
+                      "model needs an elastic structure held by supports. Add supports (supports: [{{node: ...}}]), "
+                      "or, for a free-flying model with its rigid-body modes kept (NASTRAN SUPORT), use a deck "
+                      "(brace nastran)",
+                      rigid.size(), n_got, list, f_max,
+                      st.model.supports.empty() ? "the model has no supports (free-free)"
+                                                : "the supports leave the structure free to move (a mechanism)"));
+    }
+  }
   run.seconds.modes = watch.restart();
   say(fmt::format("modes: {} by {}{} in {:.2f} s", n_got, modes.method,
                   mo.preload_case.empty() ? "" : ", preloaded by '" + mo.preload_case + "'", run.seconds.modes));
