@@ -137,6 +137,9 @@ brace_cli_test(error_flutter_free_free 2 "6 of the 10 modes are rigid-body modes
 brace_cli_test(error_flutter_free_free_no_files 1 "bad_error_flutter_free_free"
                ${CMAKE_COMMAND} -E cat bad_error_flutter_free_free/flutter.json)
 set_tests_properties(cli.error_flutter_free_free_no_files PROPERTIES DEPENDS cli.error_flutter_free_free)
+# issue 19 item 2: a spline that moves none of its boxes is an input error naming it
+brace_cli_test(error_flutter_spline_no_motion 2 "goland_spline_no_motion\\.yaml:[0-9]+:[0-9]+: aeroelastic\\.splines\\[0\\]: spline 'wing' moves none of its boxes"
+               ${BRACE_EXE} flutter ${IN}/goland_spline_no_motion.yaml -o bad_error_flutter_spline_no_motion)
 brace_cli_test(error_flutter_no_section 2 "no 'aeroelastic' section" ${BRACE_EXE} flutter ${EX}/rectangular_wing_unsteady.yaml -o bad_error_flutter_no_section)
 
 # Output locations that cannot be written are refused before any computation, exit 8 (issue 19

@@ -140,6 +140,33 @@ void modes_from_structure(const AeroelasticInput& ae, const geometry::Mesh& mesh
   run.spline_names = transfer.spline_names;
   run.modal_model = aeroelastic::modal_model_from_modes(modes, transfer, ae.modes.selected);
   run.seconds.splines = watch.seconds();
+  // Issue 19 item 2: a spline that moves none of its boxes in any mode (its structural points
+  // do not move, e.g. only supported nodes) gives zero aerodynamic forces there: an input error
+  // naming the spline, not a flutter or divergence "answer". Motion is measured against the
+  // largest structural modal displacement (mass-normalised modes), the slopes over the
+  // reference semichord.
+  const aeroelastic::ModalModel& mm = run.modal_model;
+  const double phi_scale = mm.structural_shapes.size() > 0 ? mm.structural_shapes.cwiseAbs().maxCoeff() : 0.0;
+  if (phi_scale > 0.0 && mm.shapes.h.cols() > 0) {
+    std::vector<double> moved(transfer.spline_names.size(), 0.0);
+    for (Eigen::Index p = 0; p < mm.shapes.h.rows(); ++p) {
+      const auto s = static_cast<std::size_t>(transfer.spline_of_panel[static_cast<std::size_t>(p)]);
+      moved[s] = std::max({moved[s], mm.shapes.h.row(p).cwiseAbs().maxCoeff(),
+                           run.reference.semichord * mm.shapes.dhdx.row(p).cwiseAbs().maxCoeff()});
+    }
+    for (std::size_t s = 0; s < moved.size(); ++s) {
+      if (moved[s] > 1e-10 * phi_scale) continue;
+      SourceLocation where = ae.modes.location;
+      for (const auto& sp : ae.splines)
+        if (sp.name == transfer.spline_names[s]) where = sp.location;
+      throw located(where, ae.source,
+                    fmt::format("spline '{}' moves none of its boxes in any of the {} modes (largest normal "
+                                "displacement {:.3g} against {:.3g} in the structure): its structural points do not "
+                                "move (supported nodes only?) or do not reach the moving structure; its boxes "
+                                "would have no aerodynamic force. Attach it to nodes that move",
+                                transfer.spline_names[s], mm.shapes.h.cols(), moved[s], phi_scale));
+    }
+  }
 }
 
 }  // namespace
