@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "brace/core/text.hpp"
@@ -39,9 +41,8 @@ void write_results_folder(const std::string& out, const std::string& json_name, 
   results["provenance"] = provenance(arguments(), o, model_path);
   io::write_json_atomically(std::filesystem::path(out) / json_name, results);
   written.insert(written.begin(), json_name);
-  std::cout << "\nresults written to " << out << "/:";
-  for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
+  finish_results_folder(out, written);
 }
 
 io::AeroInput load_aero(const std::string& path) {
@@ -74,9 +75,8 @@ void write_results_folder(const std::string& out, const std::string& json_name, 
   results["provenance"] = p;
   io::write_json_atomically(std::filesystem::path(out) / json_name, results);
   written.insert(written.begin(), json_name);
-  std::cout << "\nresults written to " << out << "/:";
-  for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
+  finish_results_folder(out, written);
 }
 
 namespace fs = std::filesystem;
@@ -177,6 +177,8 @@ void check_output_folder(const fs::path& dir, const std::string& who) {
     if (!fs::is_directory(target, ec))
       throw OutputError(who + ": cannot write results to " + target.string() + ": it is a file, not a folder");
     probe(target, false, who, target);
+    // the folder is about to change: an earlier run's manifest no longer describes it
+    fs::remove(target / "manifest.json", ec);
     return;
   }
   fs::path up = fs::absolute(target, ec).parent_path();
@@ -185,6 +187,28 @@ void check_output_folder(const fs::path& dir, const std::string& who) {
     throw OutputError(who + ": cannot write results to " + target.string() + ": " + up.string() +
                       " is a file, not a folder");
   probe(up, true, who, target);
+}
+
+void finish_results_folder(const fs::path& dir, const std::vector<std::string>& written) {
+  nlohmann::json files = nlohmann::json::array();
+  std::string shown;
+  for (const auto& w : written) {
+    fs::path p(w);
+    std::error_code ec;
+    const fs::path rel = p.is_absolute() || p.parent_path() == dir ? fs::relative(p, dir, ec) : p;
+    const fs::path name = ec || rel.empty() ? p.filename() : rel;
+    shown += " " + name.string();
+    const fs::path full = dir / name;
+    std::ifstream f(full, std::ios::binary);
+    if (!f) continue;  // a plot script may report a file it then failed to write
+    std::ostringstream bytes;
+    bytes << f.rdbuf();
+    const std::string b = bytes.str();
+    files.push_back({{"name", name.string()}, {"bytes", b.size()}, {"sha256", io::sha256_hex(b)}});
+  }
+  nlohmann::json m{{"brace_manifest", 1}, {"complete", true}, {"command", arguments()}, {"files", files}};
+  io::write_json_atomically(dir / "manifest.json", m);
+  std::cout << "results written to " << dir.string() << "/:" << shown << " manifest.json\n";
 }
 
 void check_output_file(const fs::path& file, const std::string& who) {

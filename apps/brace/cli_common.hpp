@@ -31,6 +31,12 @@ class OutputError : public Error {
 /// a file can be written in it. Creates nothing that stays. Throws OutputError ("brace run:
 /// cannot write results to /proc/x: ...") otherwise. `who` opens the message.
 void check_output_folder(const std::filesystem::path& dir, const std::string& who);
+/// Issue 19 item 7: a results folder is complete when its manifest.json, written last, lists
+/// every file of the run with its size and SHA-256 ({brace_manifest: 1, complete: true,
+/// command, files: [{name, bytes, sha256}]}). check_output_folder removes a manifest left by an
+/// earlier run, so an interrupted run leaves a folder without one. Prints "results written to
+/// DIR/: files" and writes the manifest; `written` are names in `dir` (or paths inside it).
+void finish_results_folder(const std::filesystem::path& dir, const std::vector<std::string>& written);
 /// The same for a file to be written: its folder, and the file itself is not a folder.
 void check_output_file(const std::filesystem::path& file, const std::string& who);
 

@@ -96,7 +96,8 @@ int run(const Args& a) {
   for (std::size_t k = 0; k < names.size(); ++k) yaml += fmt::format(" {} = {:.8g};", names[k], r.values[k]);
   yaml += "\n" + io::sbw_to_yaml(s.config);
   io::write_text_atomically(dir / "calibrated.yaml", yaml);
-  std::cout << "\nresults written to " << dir.string() << "/: calibration.json calibrated.yaml\n";
+  std::cout << "\n";
+  finish_results_folder(dir, {"calibration.json", "calibrated.yaml"});
   return exit_code_of(r.status);
 }
 

@@ -81,9 +81,8 @@ int run_envelope(const Args& a) {
   written.insert(written.begin(), "envelope.json");
   if (!a.no_plots)
     for (const auto& f : make_plots(dir / "envelope.json", dir, "brace envelope", "plot_envelope.py")) written.push_back(fs::path(f).filename().string());
-  std::cout << "\nresults written to " << a.out << "/:";
-  for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
+  finish_results_folder(dir, written);
   std::cerr << fmt::format("brace envelope: done in {:.1f} s\n",
                            std::chrono::duration<double>(Clock::now() - t0).count());
   return worst;

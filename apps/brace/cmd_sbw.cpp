@@ -235,9 +235,8 @@ int run_sbw_reference(const sbw::SbwConfiguration& c, const sbw::ReferenceOption
   j["provenance"] = p;
   io::write_json_atomically(dir / "results.json", j);
   written.insert(written.begin(), "results.json");
-  std::cout << "\nresults written to " << out << "/:";
-  for (const auto& w : written) std::cout << " " << w;
   std::cout << "\n";
+  finish_results_folder(dir, written);
   return reference_exit_code(r);
 }
 

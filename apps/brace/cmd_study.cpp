@@ -157,9 +157,7 @@ int run(const Args& a, int& exit_code) {
   if (a.no_reuse)
     std::cout << "  reuse between points is OFF (--no-reuse): every point had its own AIC cache; the counts above "
                  "are the reuse within each point (with / without P Kg)\n";
-  std::cout << "results written to " << dir.string() << "/:";
-  for (const auto& w : written) std::cout << " " << w;
-  std::cout << "\n";
+  finish_results_folder(dir, written);
   exit_code = !r.complete      ? exit_code_of(Status::kPartial)
               : r.n_failed > 0 ? exit_code_of(Status::kPartial)
                                : kExitSuccess;

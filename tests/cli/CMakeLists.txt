@@ -93,6 +93,18 @@ brace_cli_test(flutter_example 0 "PK: flutter on branch 2 at V = 155\\.57[0-9]* 
 set_tests_properties(cli.flutter_example PROPERTIES FIXTURES_SETUP flutter_results)
 brace_cli_test(flutter_example_vg 0 "^velocity_m_s,eas_m_s,density_kg_m3,g_branch1,g_branch2" ${CMAKE_COMMAND} -E cat flutter-results/vg_pk_M0_sea_level.csv)
 brace_cli_test(flutter_example_vf 0 "^reduced_frequency,velocity_m_s_branch1,f_hz_branch1" ${CMAKE_COMMAND} -E cat flutter-results/vf_k_M0_sea_level.csv)
+# issue 19 item 7: a complete results folder has manifest.json, written last, listing every file
+# with its size and SHA-256; an interrupted run (killed by timeout after 1 s of a ~20 s run)
+# leaves no manifest, not even the stale one of an earlier run (brace run takes far more than 1 s;
+# when it no longer does, kill a longer job here)
+brace_cli_test(flutter_example_manifest 0 "\"brace_manifest\": 1.*\"complete\": true.*\"name\": \"flutter\.json\",.*\"sha256\": \"[0-9a-f]+\""
+               ${CMAKE_COMMAND} -E cat flutter-results/manifest.json)
+set_tests_properties(cli.flutter_example_manifest PROPERTIES FIXTURES_REQUIRED flutter_results)
+brace_cli_test(run_interrupted_setup 0 "stale manifest" sh -c "mkdir -p run-interrupted && echo '{\"brace_manifest\": 1, \"complete\": true}' > run-interrupted/manifest.json && echo stale manifest")
+brace_cli_test(run_interrupted 124 "brace: model" timeout 1 ${BRACE_EXE} run -o run-interrupted)
+brace_cli_test(run_interrupted_no_manifest 1 "run-interrupted/manifest\.json" ${CMAKE_COMMAND} -E cat run-interrupted/manifest.json)
+set_tests_properties(cli.run_interrupted PROPERTIES DEPENDS cli.run_interrupted_setup)
+set_tests_properties(cli.run_interrupted_no_manifest PROPERTIES DEPENDS cli.run_interrupted)
 brace_cli_test(flutter_example_json 0 "\"kind\": \"flutter\".*\"sha256\": \"[0-9a-f]+\".*\"version\"" ${CMAKE_COMMAND} -E cat flutter-results/flutter.json)
 brace_cli_test(flutter_example_vtk 0 "POINTS 21 double.*LINES 20 60.*VECTORS displacement_re double.*VECTORS displacement_im double" ${CMAKE_COMMAND} -E cat flutter-results/mode_pk_M0_sea_level_1_structure.vtk)
 brace_cli_test(flutter_example_aero_vtk 0 "SCALARS h_re double.*SCALARS h_im double" ${CMAKE_COMMAND} -E cat flutter-results/mode_pk_M0_sea_level_1_aero.vtk)
