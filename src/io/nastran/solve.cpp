@@ -317,6 +317,22 @@ DeckResult run_deck(const Deck& deck, const DeckRunOptions& options) {
       for (int i = 0; i < n_use; ++i) idx[i] = i;
       aeroelastic::ModalModel mm = aeroelastic::modal_model_from_modes(sr.modes, transfer, idx);
       std::vector<std::string> case_notes;
+      if (ts->suport_grids.empty()) {
+        // Issue 19 item 1: rigid-body modes without SUPORT are not a flutter model (their roots
+        // hover about p = 0: "no flutter, least damped g = +0.405" from a free-free deck).
+        std::string rigid;
+        int n_rigid = 0;
+        for (int i = 0; i < n_use; ++i)
+          if (sr.modes.rigid_body[i]) rigid += (n_rigid++ ? ", " : "") + std::to_string(i + 1);
+        // As MSC Nastran, which solves such decks (the BAH plane, free in plunge and pitch, no
+        // SUPORT): the modes are kept as they come out; the PK solver treats zero-stiffness
+        // modes as rigid-body branches. Said, so that a user who meant to hold the model knows.
+        if (n_rigid > 0)
+          case_notes.push_back(fmt::format("{} of the {} modes are rigid-body modes (mode(s) {}) and the deck has no "
+                                           "SUPORT: kept as computed, as NASTRAN does (a SUPORT card sets their "
+                                           "stiffness to zero; SPCs would hold the structure)",
+                                           n_rigid, n_use, rigid));
+      }
       if (!ts->suport_grids.empty())
         for (int i = 0; i < n_use; ++i)
           if (sr.modes.rigid_body[i]) {
