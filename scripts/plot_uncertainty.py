@@ -125,9 +125,11 @@ def main(argv):
     ax[1][0].set_ylabel("flutter speed [m/s TAS]")
     ax[1][0].legend()
     pe = [100.0 * e for e in effect if e is not None]
-    ax[1][1].hist(pe, bins=20)
+    inside = [e for e in pe if abs(e) <= 10.0]  # beyond: the critical mode switches with P Kg
+    ax[1][1].hist(inside, bins=30)
     ax[1][1].axvline(0.0, color="k", lw=0.8)
-    ax[1][1].set_xlabel("P Kg effect V_with / V_without - 1 [%]")
+    ax[1][1].set_xlabel("P Kg effect V_with / V_without - 1 [%%] (%d beyond +-10 %%: mode switches)"
+                        % (len(pe) - len(inside)))
     missing = sum(1 for v in vw if v is None)
     fig.suptitle("%d points (%d without a hard flutter crossing with P Kg)" % (len(rows), missing))
     fig.tight_layout()
