@@ -28,6 +28,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math special functions (Bessel)
 find_package(Ceres 2.1 REQUIRED CONFIG)  # bounded nonlinear least squares: model updating (study/calibration.hpp)
+find_package(hwy 1.0 REQUIRED CONFIG)  # Highway: SIMD with run-time dispatch (the batched kernel, aero/detail/kernel_batch.cpp)
 # Dense linear algebra: Eigen dispatches its products to BLAS and its dense factorisations
 # to LAPACK(E) (OpenBLAS). Project-wide, so that every translation unit sees the same Eigen.
 set(BLA_VENDOR OpenBLAS)

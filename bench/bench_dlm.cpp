@@ -51,6 +51,8 @@ void BM_DlmSet1000(benchmark::State& state) {
   o.reference_semichord = 0.7;
   o.approximation =
       state.range(0) == 4 ? aero::DlmOptions::Approximation::kQuartic : aero::DlmOptions::Approximation::kQuadratic;
+  o.simd = state.range(1) == 1;
+  state.SetLabel(o.simd ? "SIMD" : "scalar");
   for (auto _ : state) {
     const auto set = aero::doublet_lattice_aic_set(mesh, kTen, o);
     benchmark::DoNotOptimize(set.front().data());
@@ -117,7 +119,7 @@ void BM_Kernel(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_VlmFill1000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DlmSet1000)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_DlmSet1000)->Args({2, 0})->Args({2, 1})->Args({4, 0})->Args({4, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_SeedSet1000)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Kernel)
     ->Args({static_cast<int>(aero::KernelIntegrals::kDesmarais), 0})

@@ -11,6 +11,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   calculix-ccx
   libceres-dev
+  libhwy-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "aero/detail/kernel_batch.hpp"
 #include "aero/detail/line_integrals.hpp"
 #include "brace/aero/vortex.hpp"
 #include "brace/core/error.hpp"
@@ -20,11 +21,11 @@ using Eigen::Vector3d;
 constexpr cd kI{0.0, 1.0};
 constexpr int kMaxSamples = 5;
 
+constexpr double kBinom[5][5] = {{1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
+
 // Coefficients (ascending) in v = eta - ybar of the polynomial sum_m c_m eta^m (binomial shift).
 std::array<cd, 5> shift_to_v(const std::array<cd, 5>& c, double yb) {
   std::array<cd, 5> out{};
-  static constexpr double kBinom[5][5] = {
-      {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
   std::array<double, 5> ypow{1.0, yb, yb * yb, yb * yb * yb, yb * yb * yb * yb};
   for (int m = 0; m < 5; ++m)
     for (int p = 0; p <= m; ++p) out[p] += c[m] * kBinom[m][p] * ypow[m - p];
@@ -33,8 +34,9 @@ std::array<cd, 5> shift_to_v(const std::array<cd, 5>& c, double yb) {
 
 // Polynomial coefficients (ascending, in eta) through samples at eta = -e, 0, e (quadratic) or
 // -e, -e/2, 0, e/2, e (quartic).
-std::array<cd, 5> fit(const cd* f, int n, double e) {
-  std::array<cd, 5> c{};
+template <class T>
+std::array<T, 5> fit(const T* f, int n, double e) {
+  std::array<T, 5> c{};
   if (n == 3) {
     c[0] = f[1];
     c[1] = (f[2] - f[0]) / (2.0 * e);
@@ -42,13 +44,23 @@ std::array<cd, 5> fit(const cd* f, int n, double e) {
     return c;
   }
   const double h = 0.5 * e;  // quartic through 5 equally spaced points (central differences)
-  const cd fm2 = f[0], fm1 = f[1], f0 = f[2], fp1 = f[3], fp2 = f[4];
+  const T fm2 = f[0], fm1 = f[1], f0 = f[2], fp1 = f[3], fp2 = f[4];
   c[0] = f0;
   c[1] = (8.0 * (fp1 - fm1) - (fp2 - fm2)) / (12.0 * h);
   c[2] = (16.0 * (fp1 + fm1) - (fp2 + fm2) - 30.0 * f0) / (24.0 * h * h);
   c[3] = ((fp2 - fm2) - 2.0 * (fp1 - fm1)) / (12.0 * h * h * h);
   c[4] = ((fp2 + fm2) - 4.0 * (fp1 + fm1) + 6.0 * f0) / (24.0 * h * h * h * h);
   return c;
+}
+
+// The line's integrals of eta^m, m = 0..4, from those of v^p (eta = v + ybar): the same numbers
+// as apply() of the unit polynomial eta^m.
+std::array<double, 5> eta_moments(const std::array<double, 5>& integrals, double yb) {
+  const std::array<double, 5> ypow{1.0, yb, yb * yb, yb * yb * yb, yb * yb * yb * yb};
+  std::array<double, 5> J{};
+  for (int m = 0; m < 5; ++m)
+    for (int p = 0; p <= m; ++p) J[m] += kBinom[m][p] * ypow[m - p] * integrals[p];
+  return J;
 }
 
 cd apply(const std::array<cd, 5>& c, const std::array<double, 5>& integrals, double yb) {
@@ -72,8 +84,10 @@ struct Line {
   double sign;
 };
 
+// steady_kernel = false leaves k1_steady, k2_steady to the caller (the batched fill has them
+// from KernelSamples::add).
 PairGeometry pair_geometry(const Vector3d& P, double gr, const Line& L, double dx, bool quartic, double mach,
-                           KernelIntegrals method) {
+                           KernelIntegrals method, bool steady_kernel = true) {
   PairGeometry g;
   const Vector3d S = 0.5 * (L.a + L.b);
   Vector3d span = L.b - L.a;
@@ -98,6 +112,7 @@ PairGeometry pair_geometry(const Vector3d& P, double gr, const Line& L, double d
     g.y0[q] = off.y();
     g.z0[q] = off.z();
     g.t2[q] = zb * ((yb - eta) * std::sin(gs - gr) + zb * std::cos(gs - gr));
+    if (!steady_kernel) continue;
     const KernelParts k0 = landahl_kernel(g.x0[q], g.y0[q], g.z0[q], 0.0, mach, method);
     g.k1_steady[q] = k0.k1.real();
     g.k2_steady[q] = k0.k2.real();
@@ -165,9 +180,39 @@ void check_doublet_lattice_mesh(const geometry::Mesh& mesh) {
 }
 
 namespace {
-template <class Frequency>
-std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector<Frequency>& ks, const DlmOptions& options,
-                                   const std::vector<int>& receivers) {
+// The sending lines of panel j seen from receiver P (the panel's own and, with a symmetry plane,
+// its mirror image, reversed so that the image's doublet line also runs inboard to outboard) and
+// the steady (vortex-lattice) coefficient d0. Returns false when P lies on one of the lines.
+struct SendingPanel {
+  std::array<Line, 2> lines{};
+  int n_line = 1;
+  cd d0 = 0.0;
+};
+bool sending_panel(const geometry::Mesh& mesh, const geometry::Panel& pr, const geometry::Panel& ps, double beta,
+                   SendingPanel& out) {
+  const Vector3d P = pr.control_point;
+  const double isign = mesh.symmetry == geometry::Symmetry::kSymmetric ? -1.0 : 1.0;
+  out.lines[0] = Line{ps.vortex_a, ps.vortex_b, 1.0};
+  out.n_line = 1;
+  Vector3d v = horseshoe_velocity(P, ps.vortex_a, ps.vortex_b, Vector3d::UnitX(), beta);
+  if (mesh.symmetry != geometry::Symmetry::kNone) {
+    const Vector3d ma(ps.vortex_a.x(), -ps.vortex_a.y(), ps.vortex_a.z()),
+        mb(ps.vortex_b.x(), -ps.vortex_b.y(), ps.vortex_b.z());
+    v += isign * horseshoe_velocity(P, ma, mb, Vector3d::UnitX(), beta);
+    out.lines[out.n_line++] = Line{mb, ma, -isign};
+  }
+  for (int l = 0; l < out.n_line; ++l)
+    if (on_line(P, out.lines[l])) return false;
+  out.d0 = 0.5 * ps.chord * pr.normal.dot(v);
+  return true;
+}
+
+std::string on_line_error(int receiver, int sender) {
+  return "doublet lattice: the control point of panel " + std::to_string(receiver) + " lies on the doublet line of panel " +
+         std::to_string(sender) + " (or its image)";
+}
+
+std::vector<int> receiver_rows(const geometry::Mesh& mesh, const DlmOptions& options, const std::vector<int>& receivers) {
   options.validate();
   check_doublet_lattice_mesh(mesh);
   const int n = mesh.n_panel();
@@ -176,58 +221,173 @@ std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector
     for (int i = 0; i < n; ++i) rows.push_back(i);
   for (int r : rows)
     if (r < 0 || r >= n) throw ArgumentError("doublet lattice: receiver index " + std::to_string(r) + " out of range");
+  return rows;
+}
+
+double receiver_dihedral(const geometry::Panel& pr) {
+  return -std::atan2(pr.geometric_normal.y(), pr.geometric_normal.z());
+}
+
+// The general fill (any frequency type and kernel method), one pair at a time.
+template <class Frequency>
+std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector<Frequency>& ks, const DlmOptions& options,
+                                   const std::vector<int>& receivers) {
+  const std::vector<int> rows = receiver_rows(mesh, options, receivers);
+  const int n = mesh.n_panel();
   const int m = static_cast<int>(rows.size());
   const int n_k = static_cast<int>(ks.size());
   const double beta = std::sqrt(1.0 - options.mach * options.mach);
   const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
-  std::vector<Eigen::MatrixXcd> out(n_k, Eigen::MatrixXcd(m, n));
-  const double isign = mesh.symmetry == geometry::Symmetry::kSymmetric ? -1.0 : 1.0;
-  const bool images = mesh.symmetry != geometry::Symmetry::kNone;
+  std::vector<Eigen::MatrixXcd> out;
+  out.reserve(static_cast<std::size_t>(n_k));
+  for (int f = 0; f < n_k; ++f) out.emplace_back(m, n);
+  bool unsteady = false;
+  for (const Frequency& k : ks) unsteady = unsteady || k != Frequency(0.0);
   std::string error;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int row = 0; row < m; ++row) {
     const geometry::Panel& pr = mesh.panels[rows[row]];
-    const Vector3d P = pr.control_point;
-    const double gr = -std::atan2(pr.geometric_normal.y(), pr.geometric_normal.z());  // receiver dihedral
+    const double gr = receiver_dihedral(pr);
     for (int j = 0; j < n; ++j) {
-      const geometry::Panel& ps = mesh.panels[j];
-      // Sending lines: the panel's own and, with a symmetry plane, its mirror image (reversed,
-      // so that the image's doublet line also runs inboard to outboard).
-      std::array<Line, 2> lines{Line{ps.vortex_a, ps.vortex_b, 1.0}, Line{}};
-      int n_line = 1;
-      Vector3d v = horseshoe_velocity(P, ps.vortex_a, ps.vortex_b, Vector3d::UnitX(), beta);
-      if (images) {
-        const Vector3d ma(ps.vortex_a.x(), -ps.vortex_a.y(), ps.vortex_a.z()),
-            mb(ps.vortex_b.x(), -ps.vortex_b.y(), ps.vortex_b.z());
-        v += isign * horseshoe_velocity(P, ma, mb, Vector3d::UnitX(), beta);
-        lines[n_line++] = Line{mb, ma, -isign};
-      }
-      bool bad = false;
-      for (int l = 0; l < n_line; ++l) bad = bad || on_line(P, lines[l]);
-      if (bad) {
+      SendingPanel sp;
+      if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
 #pragma omp critical(brace_dlm_error)
-        if (error.empty())
-          error = "doublet lattice: the control point of panel " + std::to_string(rows[row]) +
-                  " lies on the doublet line of panel " + std::to_string(j) + " (or its image)";
+        if (error.empty()) error = on_line_error(rows[row], j);
         continue;
       }
-      const cd d0 = 0.5 * ps.chord * pr.normal.dot(v);
       std::array<PairGeometry, 2> geo;
-      bool unsteady = false;
-      for (const Frequency& k : ks) unsteady = unsteady || k != Frequency(0.0);
       if (unsteady)
-        for (int l = 0; l < n_line; ++l)
-          geo[l] = pair_geometry(P, gr, lines[l], ps.chord, quartic, options.mach, options.integrals);
+        for (int l = 0; l < sp.n_line; ++l)
+          geo[l] = pair_geometry(pr.control_point, gr, sp.lines[l], mesh.panels[j].chord, quartic, options.mach,
+                                 options.integrals);
       for (int f = 0; f < n_k; ++f) {
-        cd d = d0;
+        cd d = sp.d0;
         if (ks[f] != Frequency(0.0)) {
           const Frequency s_over_u = ks[f] / options.reference_semichord;  // omega / U, or s / U
           KernelIntegrals method = options.integrals;
           if constexpr (!std::is_same_v<Frequency, double>)
             if (ks[f].real() < 0.0) method = options.decaying_integrals;
-          for (int l = 0; l < n_line; ++l) d += increment(geo[l], s_over_u, options.mach, method);
+          for (int l = 0; l < sp.n_line; ++l) d += increment(geo[l], s_over_u, options.mach, method);
         }
         out[f](row, j) = d;
+      }
+    }
+  }
+  if (!error.empty()) throw ArgumentError(error);
+  return out;
+}
+
+// One sending line of a receiving row in the batched fill. The fit of the samples (c = F f) and
+// the closed-form integral of the fitted polynomial (sum_m c_m J_m) are linear and independent of
+// the frequency, so the increment is a fixed real combination of the samples:
+//   D_inc = factor [sum_q W1_q T1 (P1_q - K1s_q) + sum_q W2_q T2_q (P2_q - K2s_q)]
+//         = sum_q (alpha_q P1_q + beta_q P2_q) - steady,
+// W_q = sum_m J_m F_mq; per frequency 4 multiply-adds per sample instead of the fit and the
+// binomial shift in complex arithmetic.
+struct RowLine {
+  int j = 0;
+  int n_sample = 0;
+  std::size_t first = 0;  // its first sample in the row's KernelSamples
+  std::array<double, kMaxSamples> alpha{}, beta{};
+  double steady = 0.0;
+};
+
+RowLine row_line(const PairGeometry& g, int j, std::size_t first) {
+  RowLine r;
+  r.j = j;
+  r.n_sample = g.n_sample;
+  r.first = first;
+  std::array<std::array<double, 5>, kMaxSamples> F{};  // F[q] = the fit's coefficients of the q-th unit sample
+  for (int q = 0; q < g.n_sample; ++q) {
+    std::array<double, kMaxSamples> unit{};
+    unit[q] = 1.0;
+    F[q] = fit(unit.data(), g.n_sample, g.e);
+  }
+  auto weights = [&](const std::array<double, 5>& integrals, std::array<double, kMaxSamples>& w) {
+    const std::array<double, 5> J = eta_moments(integrals, g.yb);
+    for (int q = 0; q < g.n_sample; ++q) {
+      double s = 0.0;
+      for (int m = 0; m < 5; ++m) s += J[m] * F[q][m];
+      w[q] = s;
+    }
+  };
+  std::array<double, kMaxSamples> w1{}, w2{};
+  weights(g.integrals.planar, w1);
+  if (!g.integrals.coplanar) weights(g.integrals.nonplanar, w2);
+  for (int q = 0; q < g.n_sample; ++q) {
+    r.alpha[q] = g.factor * w1[q] * g.T1;
+    r.beta[q] = g.factor * w2[q] * g.t2[q];
+    r.steady += r.alpha[q] * g.k1_steady[q] + r.beta[q] * g.k2_steady[q];
+  }
+  return r;
+}
+
+// The frequency-domain fill with the batched kernel (aero/detail/kernel_batch.hpp): per receiving
+// row, the samples of every sending line are prepared once, then each reduced frequency is one
+// SIMD pass over the row's samples followed by the fit and closed-form integral of each line.
+std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std::vector<double>& ks,
+                                           const DlmOptions& options, const std::vector<int>& receivers) {
+  const std::vector<int> rows = receiver_rows(mesh, options, receivers);
+  const int n = mesh.n_panel();
+  const int m = static_cast<int>(rows.size());
+  const int n_k = static_cast<int>(ks.size());
+  const double beta = std::sqrt(1.0 - options.mach * options.mach);
+  const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
+  std::vector<Eigen::MatrixXcd> out;
+  out.reserve(static_cast<std::size_t>(n_k));
+  for (int f = 0; f < n_k; ++f) out.emplace_back(m, n);
+  std::string error;
+#pragma omp parallel
+  {
+    std::vector<RowLine> lines;
+    std::vector<cd> d0(n), acc(n);
+    detail::KernelSamples samples;
+    std::vector<double> p1r, p1i, p2r, p2i;
+#pragma omp for schedule(dynamic, 4)
+    for (int row = 0; row < m; ++row) {
+      const geometry::Panel& pr = mesh.panels[rows[row]];
+      const double gr = receiver_dihedral(pr);
+      lines.clear();
+      samples.clear();
+      for (int j = 0; j < n; ++j) {
+        SendingPanel sp;
+        d0[j] = 0.0;
+        if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
+#pragma omp critical(brace_dlm_error)
+          if (error.empty()) error = on_line_error(rows[row], j);
+          continue;
+        }
+        d0[j] = sp.d0;
+        for (int l = 0; l < sp.n_line; ++l) {
+          PairGeometry g = pair_geometry(pr.control_point, gr, sp.lines[l], mesh.panels[j].chord, quartic,
+                                         options.mach, options.integrals, false);
+          const std::size_t first = samples.size();
+          for (int q = 0; q < g.n_sample; ++q)
+            samples.add(g.x0[q], g.y0[q], g.z0[q], options.mach, &g.k1_steady[q], &g.k2_steady[q]);
+          lines.push_back(row_line(g, j, first));
+        }
+      }
+      const std::size_t n_s = samples.size();
+      p1r.resize(n_s);
+      p1i.resize(n_s);
+      p2r.resize(n_s);
+      p2i.resize(n_s);
+      for (int f = 0; f < n_k; ++f) {
+        std::copy(d0.begin(), d0.end(), acc.begin());
+        if (ks[f] != 0.0) {
+          samples.evaluate(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data(),
+                           p2r.data(), p2i.data());
+          for (const RowLine& rl : lines) {
+            double re = -rl.steady, im = 0.0;
+            for (int q = 0; q < rl.n_sample; ++q) {
+              const std::size_t i = rl.first + static_cast<std::size_t>(q);
+              re += rl.alpha[q] * p1r[i] + rl.beta[q] * p2r[i];
+              im += rl.alpha[q] * p1i[i] + rl.beta[q] * p2i[i];
+            }
+            acc[rl.j] += cd(re, im);
+          }
+        }
+        for (int j = 0; j < n; ++j) out[f](row, j) = acc[j];
       }
     }
   }
@@ -242,6 +402,9 @@ std::vector<Eigen::MatrixXcd> doublet_lattice_aic_set(const geometry::Mesh& mesh
   for (double k : ks)
     if (!(k >= 0.0) || !std::isfinite(k))
       throw ArgumentError("doublet lattice: reduced frequency " + std::to_string(k) + " must be finite and >= 0");
+  const bool unsteady = std::any_of(ks.begin(), ks.end(), [](double k) { return k != 0.0; });
+  if (unsteady && options.simd && detail::kernel_batch_supports(options.integrals))
+    return fill_batched(mesh, ks, options, receivers);
   return fill(mesh, ks, options, receivers);
 }
 

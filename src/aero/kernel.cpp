@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "aero/detail/kernel_fits.hpp"
 #include "brace/core/error.hpp"
 #include "brace/core/gauss_legendre.hpp"
 #include "brace/core/special_functions.hpp"
@@ -23,26 +24,11 @@ std::string fmt(const char* f, double a, double b = 0.0) {
   return buf;
 }
 
-// Laschka (c = 0.372, exp(-n c u), n = 1..11) and Desmarais D12.1 (b = 0.009054814793,
-// exp(-2^n b u), n = 1..12) fits of 1 - u / sqrt(1 + u^2), u >= 0 (reference/README.md).
-constexpr double kLaschkaC = 0.372;
-constexpr double kDesmaraisB = 0.009054814793;
-constexpr std::array<double, 11> kLaschka{0.24186198, -2.7918027, 24.991079,  -111.59196, 271.43549, -305.75288,
-                                          -41.183630, 545.98537,  -644.78155, 328.72755,  -64.279511};
-constexpr std::array<double, 12> kDesmarais{0.000319759140,  -0.000055461471, 0.002726074362,  0.005749551566,
-                                            0.031455895072,  0.106031126212,  0.406838011567,  0.798112357155,
-                                            -0.417749229098, 0.077480713894,  -0.012677284771, 0.001787032960};
-
-template <std::size_t N>
-constexpr std::array<double, N> exponents(bool laschka) {
-  std::array<double, N> p{};
-  double two_n = 2.0;
-  for (std::size_t n = 0; n < N; ++n, two_n *= 2.0)
-    p[n] = laschka ? (static_cast<double>(n) + 1.0) * kLaschkaC : two_n * kDesmaraisB;
-  return p;
-}
-constexpr auto kLaschkaP = exponents<11>(true);
-constexpr auto kDesmaraisP = exponents<12>(false);
+// The exponential fits of 1 - u / sqrt(1 + u^2) (aero/detail/kernel_fits.hpp).
+using detail::kDesmarais;
+using detail::kDesmaraisP;
+using detail::kLaschka;
+using detail::kLaschkaP;
 
 // ---------------------------------------------------------------------------------------------
 // Quadrature (the reference)

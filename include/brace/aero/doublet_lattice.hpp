@@ -36,6 +36,11 @@ struct DlmOptions {
   /// Numerator approximation along the doublet line: the parabola through 3 points (Albano &
   /// Rodden 1969) or the quartic through 5 (Rodden, Taylor & McIntosh, J. Aircraft 35(5), 1998).
   enum class Approximation { kQuadratic, kQuartic } approximation = Approximation::kQuadratic;
+  /// Frequency domain with a fitted kernel (kDesmarais, kLaschka): the kernel evaluated across
+  /// sample points in SIMD lanes with run-time dispatch (Highway; aero/detail/kernel_batch.hpp),
+  /// the same AIC as the scalar path to ~1e-15 of its largest entry (tests/unit/aero). false: the
+  /// scalar path, one pair at a time (the reference of that check).
+  bool simd = true;
   void validate() const;
 };
 

@@ -5,3 +5,7 @@ foreach(name kernel doublet_lattice doublet_point seed_doublet_lattice strip_the
     brace_add_test(aero_${name} SOURCES test_${name}.cpp LIBS brace::aero LABELS unit)
   endif()
 endforeach()
+# the batched kernel is private to brace_aero (src/aero/detail): its header from src/, Highway for
+# running the check on every instruction set compiled in
+brace_add_test(aero_kernel_batch SOURCES test_kernel_batch.cpp LIBS brace::aero hwy::hwy LABELS unit)
+target_include_directories(aero_kernel_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,292 @@
+// The batched Landahl kernel (kernel_batch.hpp). This file is compiled once per SIMD target by
+// Highway's foreach_target (it includes itself); the code outside HWY_ONCE is the per-target
+// kernel, the code inside it the scalar path and the dispatcher.
+//
+// Formulas (kernel.cpp, fitted_real and assemble, rewritten per lane). With k = omega r1 / U,
+// u = |u1|, w_n = a_n e^{-p_n u}, d_n = 1 / (p_n^2 + k^2):
+//   A = sum w_n p_n d_n, B = sum w_n d_n, C = sum w_n (p_n^2 - k^2) d_n^2, D = sum w_n p_n d_n^2,
+//   i1' = (f - k^2 B) - i k A,
+//   i2' = [2 f - u f3 - k^2 B + k^2 (u A + C)] / 3 + i [k u f - k A - k^3 (u B + 2 D)] / 3,
+// and I = e i' (u1 >= 0) or I = 2 J - e conj(i') (u1 < 0, the reflection through u1 = 0, with
+// J1 = 1 - k^2 B0, J2 = (2 - k^2 B0 + k^2 C0) / 3, B0 and C0 the sums with w_n = a_n), where
+// e = e^{-i k u1} in both cases: I = G + e X with G = 2 J, X = -conj(i') (u1 < 0) or G = 0,
+// X = i' (u1 >= 0). Then
+//   K1 = -G1 + e (-X1 - g1),  K2 = 3 G2 + e (3 X2 + g3 + i k g2),
+// and the outputs K e^{-i omega x0 / U}
+// need the two phases theta1 = omega x0 / U and theta2 = k u1 + theta1.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "aero/detail/kernel_batch.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/contrib/math/math-inl.h>
+#include <hwy/highway.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "aero/detail/kernel_batch.hpp"
+#include "aero/detail/kernel_fits.hpp"
+
+// The scalar formulas, compiled once (outside the per-target code): the reference of the SIMD
+// lanes, and their fallback for a vector whose phase leaves the vector sine's range.
+#ifndef BRACE_KERNEL_BATCH_SCALAR
+#define BRACE_KERNEL_BATCH_SCALAR
+#include <algorithm>
+
+namespace brace::aero::detail::scalar {
+template <std::size_t N, bool kSquaring>
+void scalar_fit(const KernelSamples& s, std::size_t i, double w, const std::array<double, N>& a,
+                const std::array<double, N>& p, double* p1r, double* p1i, double* p2r, double* p2i) {
+  const double k = w * s.r1_[i], k2 = k * k, u1 = s.u1_[i], u = std::abs(u1);
+  const bool neg = u1 < 0.0;
+  const double e0 = std::exp(std::max(-p[0] * u, -1001.0));
+  double e = e0, A = 0, B = 0, C = 0, D = 0, B0 = 0, C0 = 0;
+  for (std::size_t n = 0; n < N; ++n) {
+    if (n > 0) e = kSquaring ? e * e : e * e0;
+    const double pp = p[n] * p[n], dn = 1.0 / (pp + k2), pmk = pp - k2;
+    const double wd = a[n] * e * dn, wdd = wd * dn;
+    A += wd * p[n];
+    B += wd;
+    C += wdd * pmk;
+    D += wdd * p[n];
+    if (neg) {
+      const double ad = a[n] * dn;
+      B0 += ad;
+      C0 += ad * dn * pmk;
+    }
+  }
+  const double f = s.f_[i], f3 = s.f3_[i];
+  const double i1r = f - k2 * B, i1i = -k * A;
+  const double i2r = (2.0 * f - u * f3 + k2 * (u * A + C - B)) / 3.0;
+  const double i2i = k * (u * f - A - k2 * (u * B + 2.0 * D)) / 3.0;
+  const double x1r = neg ? -i1r : i1r, x2r = neg ? -i2r : i2r;
+  const double g1r = neg ? 2.0 * (1.0 - k2 * B0) : 0.0;
+  const double g2r = neg ? 2.0 * (2.0 + k2 * (C0 - B0)) / 3.0 : 0.0;
+  const double h1r = -(x1r + s.g1_[i]), h1i = -i1i;
+  const double h2r = 3.0 * x2r + s.g3_[i], h2i = 3.0 * i2i + k * s.g2_[i];
+  const double theta1 = w * s.x0_[i], theta2 = k * u1 + theta1;
+  const double c1 = std::cos(theta1), s1 = std::sin(theta1), c2 = std::cos(theta2), s2 = std::sin(theta2);
+  if (s.online_[i] > 0.0) {
+    p1r[i] = s.limit1_[i] * c1;
+    p1i[i] = -s.limit1_[i] * s1;
+    p2r[i] = s.limit2_[i] * c1;
+    p2i[i] = -s.limit2_[i] * s1;
+    return;
+  }
+  p1r[i] = c2 * h1r + s2 * h1i - g1r * c1;
+  p1i[i] = c2 * h1i - s2 * h1r + g1r * s1;
+  p2r[i] = 3.0 * g2r * c1 + c2 * h2r + s2 * h2i;
+  p2i[i] = -3.0 * g2r * s1 + c2 * h2i - s2 * h2r;
+}
+
+}  // namespace brace::aero::detail::scalar
+#endif  // BRACE_KERNEL_BATCH_SCALAR
+
+HWY_BEFORE_NAMESPACE();
+namespace brace::aero::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Highway's sine and cosine are valid for |x| <= 39000 (contrib/math/math-inl.h).
+constexpr double kTrigRange = 39000.0;
+
+template <std::size_t N, bool kSquaring, bool kNeg, class D, class V = hn::Vec<D>>
+HWY_INLINE void Sums(D d, const std::array<double, N>& a, const std::array<double, N>& p, V u, V k2, V& A, V& B,
+                     V& C, V& Dv, V& B0, V& C0) {
+  const V e0 = hn::Exp(d, hn::Max(hn::Mul(hn::Set(d, -p[0]), u), hn::Set(d, -1001.0)));
+  V e = e0;
+  for (std::size_t n = 0; n < N; ++n) {
+    if (n > 0) e = kSquaring ? hn::Mul(e, e) : hn::Mul(e, e0);
+    const V pn = hn::Set(d, p[n]);
+    const V pp = hn::Set(d, p[n] * p[n]);
+    const V dn = hn::Div(hn::Set(d, 1.0), hn::Add(pp, k2));
+    const V pmk = hn::Sub(pp, k2);
+    const V wd = hn::Mul(hn::Mul(hn::Set(d, a[n]), e), dn);
+    const V wdd = hn::Mul(wd, dn);
+    A = hn::MulAdd(wd, pn, A);
+    B = hn::Add(B, wd);
+    C = hn::MulAdd(wdd, pmk, C);
+    Dv = hn::MulAdd(wdd, pn, Dv);
+    if constexpr (kNeg) {
+      const V ad = hn::Mul(hn::Set(d, a[n]), dn);
+      B0 = hn::Add(B0, ad);
+      C0 = hn::MulAdd(hn::Mul(ad, dn), pmk, C0);
+    }
+  }
+}
+
+template <std::size_t N, bool kSquaring>
+void EvaluateFit(const KernelSamples& s, double w, const std::array<double, N>& a, const std::array<double, N>& p,
+                 double* p1r, double* p1i, double* p2r, double* p2i, std::size_t& done) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t lanes = hn::Lanes(d), n = s.size();
+  const V vw = hn::Set(d, w), zero = hn::Zero(d), one = hn::Set(d, 1.0), two = hn::Set(d, 2.0),
+          three = hn::Set(d, 3.0), third = hn::Set(d, 1.0 / 3.0), range = hn::Set(d, kTrigRange);
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const V x0 = hn::LoadU(d, s.x0_.data() + i), r1 = hn::LoadU(d, s.r1_.data() + i),
+            u1 = hn::LoadU(d, s.u1_.data() + i);
+    const V k = hn::Mul(vw, r1), k2 = hn::Mul(k, k), u = hn::Abs(u1);
+    const V theta1 = hn::Mul(vw, x0), theta2 = hn::MulAdd(k, u1, theta1);
+    if (!hn::AllTrue(d, hn::And(hn::Le(hn::Abs(theta1), range), hn::Le(hn::Abs(theta2), range)))) {
+      for (std::size_t j = i; j < i + lanes; ++j) scalar::scalar_fit<N, kSquaring>(s, j, w, a, p, p1r, p1i, p2r, p2i);
+      continue;  // a phase beyond the vector sine's range: these lanes by the scalar formulas
+    }
+    const auto neg = hn::Lt(u1, zero);
+    V A = zero, B = zero, C = zero, Dv = zero, B0 = zero, C0 = zero;
+    if (hn::AllFalse(d, neg))
+      Sums<N, kSquaring, false>(d, a, p, u, k2, A, B, C, Dv, B0, C0);
+    else
+      Sums<N, kSquaring, true>(d, a, p, u, k2, A, B, C, Dv, B0, C0);
+    const V f = hn::LoadU(d, s.f_.data() + i), f3 = hn::LoadU(d, s.f3_.data() + i);
+    const V i1r = hn::NegMulAdd(k2, B, f);
+    const V i1i = hn::Neg(hn::Mul(k, A));
+    // [2 f - u f3 - k^2 B + k^2 (u A + C)] / 3
+    const V i2r = hn::Mul(hn::MulAdd(k2, hn::Sub(hn::MulAdd(u, A, C), B), hn::NegMulAdd(u, f3, hn::Mul(two, f))), third);
+    // [k u f - k A - k^3 (u B + 2 D)] / 3
+    const V i2i = hn::Mul(
+        hn::Mul(k, hn::NegMulAdd(k2, hn::MulAdd(u, B, hn::Mul(two, Dv)), hn::Sub(hn::Mul(u, f), A))), third);
+    const V x1r = hn::IfThenElse(neg, hn::Neg(i1r), i1r), x2r = hn::IfThenElse(neg, hn::Neg(i2r), i2r);
+    const V g1r = hn::IfThenElseZero(neg, hn::Mul(two, hn::NegMulAdd(k2, B0, one)));
+    const V g2r = hn::IfThenElseZero(
+        neg, hn::Mul(hn::Mul(two, third), hn::MulAdd(k2, hn::Sub(C0, B0), two)));  // 2 J2
+    const V g1 = hn::LoadU(d, s.g1_.data() + i), g2 = hn::LoadU(d, s.g2_.data() + i),
+            g3 = hn::LoadU(d, s.g3_.data() + i);
+    const V h1r = hn::Neg(hn::Add(x1r, g1)), h1i = hn::Neg(i1i);
+    const V h2r = hn::MulAdd(three, x2r, g3), h2i = hn::MulAdd(three, i2i, hn::Mul(k, g2));
+    const V c1 = hn::Cos(d, theta1), s1 = hn::Sin(d, theta1);
+    const V c2 = hn::Cos(d, theta2), s2 = hn::Sin(d, theta2);
+    // (c2 - i s2)(hr + i hi) = c2 hr + s2 hi + i (c2 hi - s2 hr); ph = c1 - i s1
+    V q1r = hn::Sub(hn::MulAdd(c2, h1r, hn::Mul(s2, h1i)), hn::Mul(g1r, c1));
+    V q1i = hn::Add(hn::NegMulAdd(s2, h1r, hn::Mul(c2, h1i)), hn::Mul(g1r, s1));
+    const V g2r3 = hn::Mul(three, g2r);
+    V q2r = hn::MulAdd(g2r3, c1, hn::MulAdd(c2, h2r, hn::Mul(s2, h2i)));
+    V q2i = hn::NegMulAdd(g2r3, s1, hn::NegMulAdd(s2, h2r, hn::Mul(c2, h2i)));
+    const auto online = hn::Gt(hn::LoadU(d, s.online_.data() + i), zero);
+    if (!hn::AllFalse(d, online)) {
+      const V l1 = hn::LoadU(d, s.limit1_.data() + i), l2 = hn::LoadU(d, s.limit2_.data() + i);
+      q1r = hn::IfThenElse(online, hn::Mul(l1, c1), q1r);
+      q1i = hn::IfThenElse(online, hn::Neg(hn::Mul(l1, s1)), q1i);
+      q2r = hn::IfThenElse(online, hn::Mul(l2, c1), q2r);
+      q2i = hn::IfThenElse(online, hn::Neg(hn::Mul(l2, s1)), q2i);
+    }
+    hn::StoreU(q1r, d, p1r + i);
+    hn::StoreU(q1i, d, p1i + i);
+    hn::StoreU(q2r, d, p2r + i);
+    hn::StoreU(q2i, d, p2i + i);
+  }
+  done = i;
+}
+
+// Returns the number of leading samples done; the caller finishes the rest with the scalar path.
+std::size_t EvaluateBatch(const KernelSamples& s, double w, int method, double* p1r, double* p1i, double* p2r,
+                          double* p2i) {
+  std::size_t done = 0;
+  if (method == static_cast<int>(KernelIntegrals::kDesmarais))
+    EvaluateFit<12, true>(s, w, kDesmarais, kDesmaraisP, p1r, p1i, p2r, p2i, done);
+  else
+    EvaluateFit<11, false>(s, w, kLaschka, kLaschkaP, p1r, p1i, p2r, p2i, done);
+  return done;
+}
+
+const char* TargetNameHere() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace brace::aero::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "brace/core/error.hpp"
+
+namespace brace::aero::detail {
+
+HWY_EXPORT(EvaluateBatch);
+HWY_EXPORT(TargetNameHere);
+
+namespace {
+void scalar_range(const KernelSamples& s, std::size_t from, double w, KernelIntegrals method, double* p1r,
+                  double* p1i, double* p2r, double* p2i) {
+  for (std::size_t i = from; i < s.size(); ++i) {
+    if (method == KernelIntegrals::kDesmarais)
+      scalar::scalar_fit<12, true>(s, i, w, kDesmarais, kDesmaraisP, p1r, p1i, p2r, p2i);
+    else
+      scalar::scalar_fit<11, false>(s, i, w, kLaschka, kLaschkaP, p1r, p1i, p2r, p2i);
+  }
+}
+
+void require_fit(KernelIntegrals method) {
+  if (!kernel_batch_supports(method))
+    throw ArgumentError("KernelSamples::evaluate: only the exponential fits (kDesmarais, kLaschka) are batched");
+}
+}  // namespace
+
+void KernelSamples::clear() {
+  for (auto* v : {&x0_, &r1_, &u1_, &g1_, &g2_, &g3_, &f_, &f3_, &online_, &limit1_, &limit2_}) v->clear();
+}
+
+std::size_t KernelSamples::add(double x0, double y0, double z0, double mach, double* k1_steady,
+                               double* k2_steady) {
+  const double beta2 = 1.0 - mach * mach;
+  const double r1 = std::sqrt(y0 * y0 + z0 * z0);
+  x0_.push_back(x0);
+  if (r1 <= 1e-12 * std::abs(x0)) {  // on the line through the sending point along x (kernel.cpp)
+    r1_.push_back(1.0);
+    u1_.push_back(0.0);
+    for (auto* v : {&g1_, &g2_, &g3_, &f_, &f3_}) v->push_back(0.0);
+    online_.push_back(1.0);
+    limit1_.push_back(x0 > 0.0 ? -2.0 : 0.0);
+    limit2_.push_back(x0 > 0.0 ? 4.0 : 0.0);
+    if (k1_steady != nullptr) *k1_steady = limit1_.back();
+    if (k2_steady != nullptr) *k2_steady = limit2_.back();
+    return x0_.size() - 1;
+  }
+  if (!(r1 > 0.0)) {
+    x0_.pop_back();
+    throw ArgumentError("landahl_kernel: the receiving point coincides with the sending point");
+  }
+  const double R = std::sqrt(x0 * x0 + beta2 * r1 * r1);
+  const double u1 = (mach * R - x0) / (beta2 * r1);
+  const double s2 = 1.0 + u1 * u1, s = std::sqrt(s2), u = std::abs(u1);
+  const double mr = mach * r1 / R;
+  r1_.push_back(r1);
+  u1_.push_back(u1);
+  g1_.push_back(mr / s);
+  g2_.push_back(mr * mr / s);
+  g3_.push_back(mr * (beta2 * r1 * r1 / (R * R) * s2 + 2.0 + mr * u1) / (s2 * s));
+  f_.push_back(1.0 / (s * (s + u)));
+  f3_.push_back(1.0 / (s2 * s));
+  online_.push_back(0.0);
+  limit1_.push_back(0.0);
+  limit2_.push_back(0.0);
+  // omega = 0 (kernel.cpp's steady closed forms): I1 = 1 - u1/s, I2 = 2/3 - u1/s + u1^3/(3 s^3)
+  if (k1_steady != nullptr) *k1_steady = -(1.0 - u1 / s) - g1_.back();
+  if (k2_steady != nullptr)
+    *k2_steady = 3.0 * (2.0 / 3.0 - u1 / s + u1 * u1 * u1 / (3.0 * s * s * s)) + g3_.back();
+  return x0_.size() - 1;
+}
+
+void KernelSamples::evaluate(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
+                             double* p2_im) const {
+  require_fit(method);
+  const std::size_t done =
+      HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), p1_re, p1_im, p2_re, p2_im);
+  scalar_range(*this, done, w, method, p1_re, p1_im, p2_re, p2_im);
+}
+
+void KernelSamples::evaluate_scalar(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
+                                    double* p2_im) const {
+  require_fit(method);
+  scalar_range(*this, 0, w, method, p1_re, p1_im, p2_re, p2_im);
+}
+
+bool kernel_batch_supports(KernelIntegrals method) noexcept {
+  return method == KernelIntegrals::kDesmarais || method == KernelIntegrals::kLaschka;
+}
+
+std::string kernel_batch_target() { return HWY_DYNAMIC_DISPATCH(TargetNameHere)(); }
+
+}  // namespace brace::aero::detail
+#endif  // HWY_ONCE
