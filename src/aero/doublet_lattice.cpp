@@ -342,9 +342,16 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
     std::vector<RowLine> lines;
     std::vector<cd> d0(n), acc(n);
     detail::KernelSamples samples;
-    std::vector<double> p1r, p1i, p2r, p2i;
-#pragma omp for schedule(dynamic, 4)
-    for (int row = 0; row < m; ++row) {
+    std::vector<double> p1r, p1i;  // the weighted samples, real and imaginary parts
+    // Rows in tiles of kTile: a tile's entries of each column are contiguous in the column-major
+    // output, so it is written column by column instead of one strided entry per row.
+    constexpr int kTile = 16;
+    std::vector<cd> tile(static_cast<std::size_t>(n_k) * kTile * static_cast<std::size_t>(n));
+#pragma omp for schedule(dynamic, 1)
+    for (int row0 = 0; row0 < m; row0 += kTile) {
+     const int rows_here = std::min(kTile, m - row0);
+     for (int t = 0; t < rows_here; ++t) {
+      const int row = row0 + t;
       const geometry::Panel& pr = mesh.panels[rows[row]];
       const double gr = receiver_dihedral(pr);
       lines.clear();
@@ -365,30 +372,35 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
           for (int q = 0; q < g.n_sample; ++q)
             samples.add(g.x0[q], g.y0[q], g.z0[q], options.mach, &g.k1_steady[q], &g.k2_steady[q]);
           lines.push_back(row_line(g, j, first));
+          for (int q = 0; q < g.n_sample; ++q)
+            samples.set_weights(first + static_cast<std::size_t>(q), lines.back().alpha[q], lines.back().beta[q]);
         }
       }
       const std::size_t n_s = samples.size();
       p1r.resize(n_s);
       p1i.resize(n_s);
-      p2r.resize(n_s);
-      p2i.resize(n_s);
       for (int f = 0; f < n_k; ++f) {
         std::copy(d0.begin(), d0.end(), acc.begin());
         if (ks[f] != 0.0) {
-          samples.evaluate(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data(),
-                           p2r.data(), p2i.data());
+          samples.evaluate_weighted(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data());
           for (const RowLine& rl : lines) {
             double re = -rl.steady, im = 0.0;
             for (int q = 0; q < rl.n_sample; ++q) {
-              const std::size_t i = rl.first + static_cast<std::size_t>(q);
-              re += rl.alpha[q] * p1r[i] + rl.beta[q] * p2r[i];
-              im += rl.alpha[q] * p1i[i] + rl.beta[q] * p2i[i];
+              re += p1r[rl.first + static_cast<std::size_t>(q)];
+              im += p1i[rl.first + static_cast<std::size_t>(q)];
             }
             acc[rl.j] += cd(re, im);
           }
         }
-        for (int j = 0; j < n; ++j) out[f](row, j) = acc[j];
+        cd* dst = tile.data() + static_cast<std::size_t>(f) * kTile * n;
+        for (int j = 0; j < n; ++j) dst[static_cast<std::size_t>(j) * kTile + t] = acc[j];
       }
+     }
+     for (int f = 0; f < n_k; ++f) {
+      const cd* src = tile.data() + static_cast<std::size_t>(f) * kTile * n;
+      for (int j = 0; j < n; ++j)
+        for (int t = 0; t < rows_here; ++t) out[f](row0 + t, j) = src[static_cast<std::size_t>(j) * kTile + t];
+     }
     }
   }
   if (!error.empty()) throw ArgumentError(error);

@@ -36,9 +36,13 @@
 #include <algorithm>
 
 namespace brace::aero::detail::scalar {
+struct Lane {
+  double p1r, p1i, p2r, p2i;
+};
+
 template <std::size_t N, bool kSquaring>
-void scalar_fit(const KernelSamples& s, std::size_t i, double w, const std::array<double, N>& a,
-                const std::array<double, N>& p, double* p1r, double* p1i, double* p2r, double* p2i) {
+Lane scalar_fit(const KernelSamples& s, std::size_t i, double w, const std::array<double, N>& a,
+                const std::array<double, N>& p) {
   const double k = w * s.r1_[i], k2 = k * k, u1 = s.u1_[i], u = std::abs(u1);
   const bool neg = u1 < 0.0;
   const double e0 = std::exp(std::max(-p[0] * u, -1001.0));
@@ -68,17 +72,22 @@ void scalar_fit(const KernelSamples& s, std::size_t i, double w, const std::arra
   const double h2r = 3.0 * x2r + s.g3_[i], h2i = 3.0 * i2i + k * s.g2_[i];
   const double theta1 = w * s.x0_[i], theta2 = k * u1 + theta1;
   const double c1 = std::cos(theta1), s1 = std::sin(theta1), c2 = std::cos(theta2), s2 = std::sin(theta2);
-  if (s.online_[i] > 0.0) {
-    p1r[i] = s.limit1_[i] * c1;
-    p1i[i] = -s.limit1_[i] * s1;
-    p2r[i] = s.limit2_[i] * c1;
-    p2i[i] = -s.limit2_[i] * s1;
+  if (s.online_[i] > 0.0) return {s.limit1_[i] * c1, -s.limit1_[i] * s1, s.limit2_[i] * c1, -s.limit2_[i] * s1};
+  return {c2 * h1r + s2 * h1i - g1r * c1, c2 * h1i - s2 * h1r + g1r * s1, 3.0 * g2r * c1 + c2 * h2r + s2 * h2i,
+          -3.0 * g2r * s1 + c2 * h2i - s2 * h2r};
+}
+
+// Stores lane i: the four parts, or (weighted) alpha P1 + beta P2 in out[0], out[1].
+inline void store_lane(const KernelSamples& s, std::size_t i, const Lane& l, bool weighted, double* const* out) {
+  if (weighted) {
+    out[0][i] = s.alpha_[i] * l.p1r + s.beta_[i] * l.p2r;
+    out[1][i] = s.alpha_[i] * l.p1i + s.beta_[i] * l.p2i;
     return;
   }
-  p1r[i] = c2 * h1r + s2 * h1i - g1r * c1;
-  p1i[i] = c2 * h1i - s2 * h1r + g1r * s1;
-  p2r[i] = 3.0 * g2r * c1 + c2 * h2r + s2 * h2i;
-  p2i[i] = -3.0 * g2r * s1 + c2 * h2i - s2 * h2r;
+  out[0][i] = l.p1r;
+  out[1][i] = l.p1i;
+  out[2][i] = l.p2r;
+  out[3][i] = l.p2i;
 }
 
 }  // namespace brace::aero::detail::scalar
@@ -117,9 +126,9 @@ HWY_INLINE void Sums(D d, const std::array<double, N>& a, const std::array<doubl
   }
 }
 
-template <std::size_t N, bool kSquaring>
+template <std::size_t N, bool kSquaring, bool kWeighted>
 void EvaluateFit(const KernelSamples& s, double w, const std::array<double, N>& a, const std::array<double, N>& p,
-                 double* p1r, double* p1i, double* p2r, double* p2i, std::size_t& done) {
+                 double* const* out, std::size_t& done) {
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d), n = s.size();
@@ -132,7 +141,8 @@ void EvaluateFit(const KernelSamples& s, double w, const std::array<double, N>& 
     const V k = hn::Mul(vw, r1), k2 = hn::Mul(k, k), u = hn::Abs(u1);
     const V theta1 = hn::Mul(vw, x0), theta2 = hn::MulAdd(k, u1, theta1);
     if (!hn::AllTrue(d, hn::And(hn::Le(hn::Abs(theta1), range), hn::Le(hn::Abs(theta2), range)))) {
-      for (std::size_t j = i; j < i + lanes; ++j) scalar::scalar_fit<N, kSquaring>(s, j, w, a, p, p1r, p1i, p2r, p2i);
+      for (std::size_t j = i; j < i + lanes; ++j)
+        scalar::store_lane(s, j, scalar::scalar_fit<N, kSquaring>(s, j, w, a, p), kWeighted, out);
       continue;  // a phase beyond the vector sine's range: these lanes by the scalar formulas
     }
     const auto neg = hn::Lt(u1, zero);
@@ -173,22 +183,32 @@ void EvaluateFit(const KernelSamples& s, double w, const std::array<double, N>& 
       q2r = hn::IfThenElse(online, hn::Mul(l2, c1), q2r);
       q2i = hn::IfThenElse(online, hn::Neg(hn::Mul(l2, s1)), q2i);
     }
-    hn::StoreU(q1r, d, p1r + i);
-    hn::StoreU(q1i, d, p1i + i);
-    hn::StoreU(q2r, d, p2r + i);
-    hn::StoreU(q2i, d, p2i + i);
+    if constexpr (kWeighted) {
+      const V al = hn::LoadU(d, s.alpha_.data() + i), be = hn::LoadU(d, s.beta_.data() + i);
+      hn::StoreU(hn::MulAdd(al, q1r, hn::Mul(be, q2r)), d, out[0] + i);
+      hn::StoreU(hn::MulAdd(al, q1i, hn::Mul(be, q2i)), d, out[1] + i);
+    } else {
+      hn::StoreU(q1r, d, out[0] + i);
+      hn::StoreU(q1i, d, out[1] + i);
+      hn::StoreU(q2r, d, out[2] + i);
+      hn::StoreU(q2i, d, out[3] + i);
+    }
   }
   done = i;
 }
 
 // Returns the number of leading samples done; the caller finishes the rest with the scalar path.
-std::size_t EvaluateBatch(const KernelSamples& s, double w, int method, double* p1r, double* p1i, double* p2r,
-                          double* p2i) {
+std::size_t EvaluateBatch(const KernelSamples& s, double w, int method, bool weighted, double* const* out) {
   std::size_t done = 0;
-  if (method == static_cast<int>(KernelIntegrals::kDesmarais))
-    EvaluateFit<12, true>(s, w, kDesmarais, kDesmaraisP, p1r, p1i, p2r, p2i, done);
+  const bool desmarais = method == static_cast<int>(KernelIntegrals::kDesmarais);
+  if (desmarais && weighted)
+    EvaluateFit<12, true, true>(s, w, kDesmarais, kDesmaraisP, out, done);
+  else if (desmarais)
+    EvaluateFit<12, true, false>(s, w, kDesmarais, kDesmaraisP, out, done);
+  else if (weighted)
+    EvaluateFit<11, false, true>(s, w, kLaschka, kLaschkaP, out, done);
   else
-    EvaluateFit<11, false>(s, w, kLaschka, kLaschkaP, p1r, p1i, p2r, p2i, done);
+    EvaluateFit<11, false, false>(s, w, kLaschka, kLaschkaP, out, done);
   return done;
 }
 
@@ -207,14 +227,14 @@ HWY_EXPORT(EvaluateBatch);
 HWY_EXPORT(TargetNameHere);
 
 namespace {
-void scalar_range(const KernelSamples& s, std::size_t from, double w, KernelIntegrals method, double* p1r,
-                  double* p1i, double* p2r, double* p2i) {
-  for (std::size_t i = from; i < s.size(); ++i) {
-    if (method == KernelIntegrals::kDesmarais)
-      scalar::scalar_fit<12, true>(s, i, w, kDesmarais, kDesmaraisP, p1r, p1i, p2r, p2i);
-    else
-      scalar::scalar_fit<11, false>(s, i, w, kLaschka, kLaschkaP, p1r, p1i, p2r, p2i);
-  }
+void scalar_range(const KernelSamples& s, std::size_t from, double w, KernelIntegrals method, bool weighted,
+                  double* const* out) {
+  for (std::size_t i = from; i < s.size(); ++i)
+    scalar::store_lane(s, i,
+                       method == KernelIntegrals::kDesmarais
+                           ? scalar::scalar_fit<12, true>(s, i, w, kDesmarais, kDesmaraisP)
+                           : scalar::scalar_fit<11, false>(s, i, w, kLaschka, kLaschkaP),
+                       weighted, out);
 }
 
 void require_fit(KernelIntegrals method) {
@@ -224,7 +244,13 @@ void require_fit(KernelIntegrals method) {
 }  // namespace
 
 void KernelSamples::clear() {
-  for (auto* v : {&x0_, &r1_, &u1_, &g1_, &g2_, &g3_, &f_, &f3_, &online_, &limit1_, &limit2_}) v->clear();
+  for (auto* v : {&x0_, &r1_, &u1_, &g1_, &g2_, &g3_, &f_, &f3_, &online_, &limit1_, &limit2_, &alpha_, &beta_})
+    v->clear();
+}
+
+void KernelSamples::set_weights(std::size_t i, double alpha, double beta) {
+  alpha_[i] = alpha;
+  beta_[i] = beta;
 }
 
 std::size_t KernelSamples::add(double x0, double y0, double z0, double mach, double* k1_steady,
@@ -232,6 +258,8 @@ std::size_t KernelSamples::add(double x0, double y0, double z0, double mach, dou
   const double beta2 = 1.0 - mach * mach;
   const double r1 = std::sqrt(y0 * y0 + z0 * z0);
   x0_.push_back(x0);
+  alpha_.push_back(0.0);
+  beta_.push_back(0.0);
   if (r1 <= 1e-12 * std::abs(x0)) {  // on the line through the sending point along x (kernel.cpp)
     r1_.push_back(1.0);
     u1_.push_back(0.0);
@@ -245,41 +273,51 @@ std::size_t KernelSamples::add(double x0, double y0, double z0, double mach, dou
   }
   if (!(r1 > 0.0)) {
     x0_.pop_back();
+    alpha_.pop_back();
+    beta_.pop_back();
     throw ArgumentError("landahl_kernel: the receiving point coincides with the sending point");
   }
-  const double R = std::sqrt(x0 * x0 + beta2 * r1 * r1);
+  const double R = std::sqrt(x0 * x0 + beta2 * r1 * r1), inv_R = 1.0 / R;
   const double u1 = (mach * R - x0) / (beta2 * r1);
-  const double s2 = 1.0 + u1 * u1, s = std::sqrt(s2), u = std::abs(u1);
-  const double mr = mach * r1 / R;
+  const double s2 = 1.0 + u1 * u1, s = std::sqrt(s2), u = std::abs(u1), inv_s = 1.0 / s;
+  const double inv_s3 = inv_s * inv_s * inv_s, us = u1 * inv_s;  // s^-3, u1/s
+  const double mr = mach * r1 * inv_R, r_R = r1 * inv_R;
   r1_.push_back(r1);
   u1_.push_back(u1);
-  g1_.push_back(mr / s);
-  g2_.push_back(mr * mr / s);
-  g3_.push_back(mr * (beta2 * r1 * r1 / (R * R) * s2 + 2.0 + mr * u1) / (s2 * s));
+  g1_.push_back(mr * inv_s);
+  g2_.push_back(mr * mr * inv_s);
+  g3_.push_back(mr * (beta2 * r_R * r_R * s2 + 2.0 + mr * u1) * inv_s3);
   f_.push_back(1.0 / (s * (s + u)));
-  f3_.push_back(1.0 / (s2 * s));
+  f3_.push_back(inv_s3);
   online_.push_back(0.0);
   limit1_.push_back(0.0);
   limit2_.push_back(0.0);
   // omega = 0 (kernel.cpp's steady closed forms): I1 = 1 - u1/s, I2 = 2/3 - u1/s + u1^3/(3 s^3)
-  if (k1_steady != nullptr) *k1_steady = -(1.0 - u1 / s) - g1_.back();
-  if (k2_steady != nullptr)
-    *k2_steady = 3.0 * (2.0 / 3.0 - u1 / s + u1 * u1 * u1 / (3.0 * s * s * s)) + g3_.back();
+  if (k1_steady != nullptr) *k1_steady = -(1.0 - us) - g1_.back();
+  if (k2_steady != nullptr) *k2_steady = 3.0 * (2.0 / 3.0 - us + us * us * us / 3.0) + g3_.back();
   return x0_.size() - 1;
 }
 
 void KernelSamples::evaluate(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                              double* p2_im) const {
   require_fit(method);
-  const std::size_t done =
-      HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), p1_re, p1_im, p2_re, p2_im);
-  scalar_range(*this, done, w, method, p1_re, p1_im, p2_re, p2_im);
+  double* const out[4] = {p1_re, p1_im, p2_re, p2_im};
+  const std::size_t done = HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), false, out);
+  scalar_range(*this, done, w, method, false, out);
+}
+
+void KernelSamples::evaluate_weighted(double w, KernelIntegrals method, double* re, double* im) const {
+  require_fit(method);
+  double* const out[4] = {re, im, nullptr, nullptr};
+  const std::size_t done = HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), true, out);
+  scalar_range(*this, done, w, method, true, out);
 }
 
 void KernelSamples::evaluate_scalar(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                                     double* p2_im) const {
   require_fit(method);
-  scalar_range(*this, 0, w, method, p1_re, p1_im, p2_re, p2_im);
+  double* const out[4] = {p1_re, p1_im, p2_re, p2_im};
+  scalar_range(*this, 0, w, method, false, out);
 }
 
 bool kernel_batch_supports(KernelIntegrals method) noexcept {

@@ -37,7 +37,14 @@ class KernelSamples {
   void evaluate(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                 double* p2_im) const;
 
-  /// The same with scalar arithmetic only (the check of the SIMD path; also its fallback for a
+  /// Sets the weights of sample i for evaluate_weighted (0 when added).
+  void set_weights(std::size_t i, double alpha, double beta);
+
+  /// alpha_i P1_i + beta_i P2_i at every sample (real and imaginary parts), the combination the
+  /// doublet lattice needs (its fit and line integral are linear in the samples).
+  void evaluate_weighted(double w, KernelIntegrals method, double* re, double* im) const;
+
+  /// The same as evaluate with scalar arithmetic only (the check of the SIMD path; also its fallback for a
   /// phase beyond the vector sine's valid range).
   void evaluate_scalar(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                        double* p2_im) const;
@@ -46,7 +53,7 @@ class KernelSamples {
   // g2 = M^2 r1^2 / (R^2 s), g3 = M r1 (beta^2 r1^2/R^2 (1 + u1^2) + 2 + M r1 u1/R) / (R s^3) with
   // s = sqrt(1 + u1^2); f = 1 - u/s, f3 = s^-3 at u = |u1|; on-line samples (r1 <= 1e-12 |x0|)
   // carry limit1, limit2 (K1, K2 there) and online = 1, with harmless r1 = 1, u1 = 0 otherwise.
-  std::vector<double> x0_, r1_, u1_, g1_, g2_, g3_, f_, f3_, online_, limit1_, limit2_;
+  std::vector<double> x0_, r1_, u1_, g1_, g2_, g3_, f_, f3_, online_, limit1_, limit2_, alpha_, beta_;
 };
 
 /// Whether KernelSamples::evaluate supports the method (the two exponential fits).
