@@ -84,34 +84,64 @@ struct Line {
   double sign;
 };
 
-// steady_kernel = false leaves k1_steady, k2_steady to the caller (the batched fill has them
-// from KernelSamples::add).
-PairGeometry pair_geometry(const Vector3d& P, double gr, const Line& L, double dx, bool quartic, double mach,
-                           KernelIntegrals method, bool steady_kernel = true) {
-  PairGeometry g;
-  const Vector3d S = 0.5 * (L.a + L.b);
+// What of a sending doublet line does not depend on the receiver: its midpoint S, its unit
+// vector s in the y-z plane, its semi-span e there, its sweep dx_line / (2 e), its dihedral gs
+// (as cos and sin), and the fit's coefficients of each unit sample (F[q][m], a function of e).
+struct LineFrame {
+  Line line;
+  Vector3d S, s;
+  double e = 0.0, slope = 0.0, cgs = 1.0, sgs = 0.0;
+  int n_sample = 3;
+  std::array<std::array<double, 5>, kMaxSamples> F{};
+};
+
+LineFrame line_frame(const Line& L, bool quartic) {
+  LineFrame f;
+  f.line = L;
+  f.S = 0.5 * (L.a + L.b);
   Vector3d span = L.b - L.a;
   const double dx_line = span.x();
   span.x() = 0.0;
-  const double e = 0.5 * span.norm();
-  const Vector3d s = span / (2.0 * e);
-  const Vector3d t(0.0, -s.z(), s.y());  // s rotated +90 deg in the y-z plane
-  const double gs = std::atan2(s.z(), s.y());
-  const Vector3d rel = P - S;
-  const double yb = rel.dot(s), zb = rel.dot(t);
-  g.T1 = std::cos(gr - gs);
+  f.e = 0.5 * span.norm();
+  f.s = span / (2.0 * f.e);
+  f.slope = dx_line / (2.0 * f.e);
+  const double gs = std::atan2(f.s.z(), f.s.y());
+  f.cgs = std::cos(gs);
+  f.sgs = std::sin(gs);
+  f.n_sample = quartic ? 5 : 3;
+  for (int q = 0; q < f.n_sample; ++q) {
+    std::array<double, kMaxSamples> unit{};
+    unit[q] = 1.0;
+    f.F[q] = fit(unit.data(), f.n_sample, f.e);
+  }
+  return f;
+}
+
+// The pair (receiver P with dihedral gr, as cos and sin; sending line frame F, box chord dx).
+// steady_kernel = false leaves k1_steady, k2_steady to the caller (the batched fill has them
+// from KernelSamples::add).
+PairGeometry pair_geometry(const Vector3d& P, double cgr, double sgr, const LineFrame& F, double dx, double mach,
+                           KernelIntegrals method, bool steady_kernel = true) {
+  PairGeometry g;
+  const Vector3d& s = F.s;
+  const Vector3d rel = P - F.S;
+  const double yb = rel.dot(s), zb = rel.z() * s.y() - rel.y() * s.z();  // t = s rotated +90 deg in y-z
+  const double e = F.e;
+  g.T1 = cgr * F.cgs + sgr * F.sgs;        // cos(gr - gs)
+  const double sin_sr = F.sgs * cgr - F.cgs * sgr;  // sin(gs - gr)
   g.yb = yb;
   g.e = e;
-  g.factor = -L.sign * dx / (8.0 * std::numbers::pi);
+  g.factor = -F.line.sign * dx / (8.0 * std::numbers::pi);
   g.integrals = detail::line_integrals(yb, zb, e);
-  g.n_sample = quartic ? 5 : 3;
+  g.n_sample = F.n_sample;
+  const bool quartic = F.n_sample == 5;
   for (int q = 0; q < g.n_sample; ++q) {
     const double eta = quartic ? e * (0.5 * q - 1.0) : e * (q - 1.0);
-    g.x0[q] = rel.x() - eta * dx_line / (2.0 * e);
+    g.x0[q] = rel.x() - eta * F.slope;
     const Vector3d off = rel - eta * s;
     g.y0[q] = off.y();
     g.z0[q] = off.z();
-    g.t2[q] = zb * ((yb - eta) * std::sin(gs - gr) + zb * std::cos(gs - gr));
+    g.t2[q] = zb * ((yb - eta) * sin_sr + zb * g.T1);
     if (!steady_kernel) continue;
     const KernelParts k0 = landahl_kernel(g.x0[q], g.y0[q], g.z0[q], 0.0, mach, method);
     g.k1_steady[q] = k0.k1.real();
@@ -247,7 +277,7 @@ std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector
 #pragma omp parallel for schedule(dynamic, 4)
   for (int row = 0; row < m; ++row) {
     const geometry::Panel& pr = mesh.panels[rows[row]];
-    const double gr = receiver_dihedral(pr);
+    const double gr = receiver_dihedral(pr), cgr = std::cos(gr), sgr = std::sin(gr);
     for (int j = 0; j < n; ++j) {
       SendingPanel sp;
       if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
@@ -258,8 +288,8 @@ std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector
       std::array<PairGeometry, 2> geo;
       if (unsteady)
         for (int l = 0; l < sp.n_line; ++l)
-          geo[l] = pair_geometry(pr.control_point, gr, sp.lines[l], mesh.panels[j].chord, quartic, options.mach,
-                                 options.integrals);
+          geo[l] = pair_geometry(pr.control_point, cgr, sgr, line_frame(sp.lines[l], quartic), mesh.panels[j].chord,
+                                 options.mach, options.integrals);
       for (int f = 0; f < n_k; ++f) {
         cd d = sp.d0;
         if (ks[f] != Frequency(0.0)) {
@@ -292,17 +322,12 @@ struct RowLine {
   double steady = 0.0;
 };
 
-RowLine row_line(const PairGeometry& g, int j, std::size_t first) {
+RowLine row_line(const PairGeometry& g, const LineFrame& frame, int j, std::size_t first) {
   RowLine r;
   r.j = j;
   r.n_sample = g.n_sample;
   r.first = first;
-  std::array<std::array<double, 5>, kMaxSamples> F{};  // F[q] = the fit's coefficients of the q-th unit sample
-  for (int q = 0; q < g.n_sample; ++q) {
-    std::array<double, kMaxSamples> unit{};
-    unit[q] = 1.0;
-    F[q] = fit(unit.data(), g.n_sample, g.e);
-  }
+  const auto& F = frame.F;  // F[q] = the fit's coefficients of the q-th unit sample
   auto weights = [&](const std::array<double, 5>& integrals, std::array<double, kMaxSamples>& w) {
     const std::array<double, 5> J = eta_moments(integrals, g.yb);
     for (int q = 0; q < g.n_sample; ++q) {
@@ -336,10 +361,26 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(static_cast<std::size_t>(n_k));
   for (int f = 0; f < n_k; ++f) out.emplace_back(m, n);
+  // the sending lines' frames, once per panel (its own line and its image)
+  std::vector<std::array<LineFrame, 2>> frames(static_cast<std::size_t>(n));
+  {
+    const geometry::Panel& any = mesh.panels[rows.front()];
+    for (int j = 0; j < n; ++j) {
+      SendingPanel sp;
+      sending_panel(mesh, any, mesh.panels[j], beta, sp);
+      for (int l = 0; l < sp.n_line; ++l) frames[j][l] = line_frame(sp.lines[l], quartic);
+    }
+  }
   std::string error;
 #pragma omp parallel
   {
+    struct Pending {
+      int j, l;
+      std::size_t first;
+    };
     std::vector<RowLine> lines;
+    std::vector<PairGeometry> geos;
+    std::vector<Pending> pending;
     std::vector<cd> d0(n), acc(n);
     detail::KernelSamples samples;
     std::vector<double> p1r, p1i;  // the weighted samples, real and imaginary parts
@@ -353,8 +394,10 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
      for (int t = 0; t < rows_here; ++t) {
       const int row = row0 + t;
       const geometry::Panel& pr = mesh.panels[rows[row]];
-      const double gr = receiver_dihedral(pr);
+      const double gr = receiver_dihedral(pr), cgr = std::cos(gr), sgr = std::sin(gr);
       lines.clear();
+      geos.clear();
+      pending.clear();
       samples.clear();
       for (int j = 0; j < n; ++j) {
         SendingPanel sp;
@@ -366,15 +409,24 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
         }
         d0[j] = sp.d0;
         for (int l = 0; l < sp.n_line; ++l) {
-          PairGeometry g = pair_geometry(pr.control_point, gr, sp.lines[l], mesh.panels[j].chord, quartic,
-                                         options.mach, options.integrals, false);
-          const std::size_t first = samples.size();
-          for (int q = 0; q < g.n_sample; ++q)
-            samples.add(g.x0[q], g.y0[q], g.z0[q], options.mach, &g.k1_steady[q], &g.k2_steady[q]);
-          lines.push_back(row_line(g, j, first));
-          for (int q = 0; q < g.n_sample; ++q)
-            samples.set_weights(first + static_cast<std::size_t>(q), lines.back().alpha[q], lines.back().beta[q]);
+          geos.push_back(pair_geometry(pr.control_point, cgr, sgr, frames[j][l], mesh.panels[j].chord, options.mach,
+                                       options.integrals, false));
+          const PairGeometry& g = geos.back();
+          pending.push_back({j, l, samples.size()});
+          for (int q = 0; q < g.n_sample; ++q) samples.add(g.x0[q], g.y0[q], g.z0[q]);
         }
+      }
+      samples.prepare(options.mach);
+      for (std::size_t k = 0; k < pending.size(); ++k) {
+        PairGeometry& g = geos[k];
+        const Pending& pd = pending[k];
+        for (int q = 0; q < g.n_sample; ++q) {
+          g.k1_steady[q] = samples.k1s_[pd.first + static_cast<std::size_t>(q)];
+          g.k2_steady[q] = samples.k2s_[pd.first + static_cast<std::size_t>(q)];
+        }
+        lines.push_back(row_line(g, frames[pd.j][pd.l], pd.j, pd.first));
+        for (int q = 0; q < g.n_sample; ++q)
+          samples.set_weights(pd.first + static_cast<std::size_t>(q), lines.back().alpha[q], lines.back().beta[q]);
       }
       const std::size_t n_s = samples.size();
       p1r.resize(n_s);

@@ -36,6 +36,37 @@
 #include <algorithm>
 
 namespace brace::aero::detail::scalar {
+// The frequency-independent part of sample i (KernelSamples::prepare), kernel.cpp's geometry:
+// r1 = sqrt(y0^2 + z0^2), R = sqrt(x0^2 + beta^2 r1^2), u1 = (M R - x0) / (beta^2 r1).
+inline void prepare_lane(KernelSamples& s, std::size_t i, double mach) {
+  const double beta2 = 1.0 - mach * mach, x0 = s.x0_[i];
+  const double r1 = std::sqrt(s.y0_[i] * s.y0_[i] + s.z0_[i] * s.z0_[i]);
+  if (r1 <= 1e-12 * std::abs(x0)) {  // on the line through the sending point along x (kernel.cpp)
+    s.r1_[i] = 1.0;
+    s.u1_[i] = s.g1_[i] = s.g2_[i] = s.g3_[i] = s.f_[i] = s.f3_[i] = 0.0;
+    s.online_[i] = 1.0;
+    s.limit1_[i] = s.k1s_[i] = x0 > 0.0 ? -2.0 : 0.0;
+    s.limit2_[i] = s.k2s_[i] = x0 > 0.0 ? 4.0 : 0.0;
+    return;
+  }
+  const double R = std::sqrt(x0 * x0 + beta2 * r1 * r1), inv_R = 1.0 / R;
+  const double u1 = (mach * R - x0) / (beta2 * r1);
+  const double s2 = 1.0 + u1 * u1, sq = std::sqrt(s2), u = std::abs(u1), inv_s = 1.0 / sq;
+  const double inv_s3 = inv_s * inv_s * inv_s, us = u1 * inv_s;  // s^-3, u1/s
+  const double mr = mach * r1 * inv_R, r_R = r1 * inv_R;
+  s.r1_[i] = r1;
+  s.u1_[i] = u1;
+  s.g1_[i] = mr * inv_s;
+  s.g2_[i] = mr * mr * inv_s;
+  s.g3_[i] = mr * (beta2 * r_R * r_R * s2 + 2.0 + mr * u1) * inv_s3;
+  s.f_[i] = 1.0 / (sq * (sq + u));
+  s.f3_[i] = inv_s3;
+  s.online_[i] = s.limit1_[i] = s.limit2_[i] = 0.0;
+  // omega = 0 (kernel.cpp's steady closed forms): I1 = 1 - u1/s, I2 = 2/3 - u1/s + u1^3/(3 s^3)
+  s.k1s_[i] = -(1.0 - us) - s.g1_[i];
+  s.k2s_[i] = 3.0 * (2.0 / 3.0 - us + us * us * us / 3.0) + s.g3_[i];
+}
+
 struct Lane {
   double p1r, p1i, p2r, p2i;
 };
@@ -197,6 +228,53 @@ void EvaluateFit(const KernelSamples& s, double w, const std::array<double, N>& 
   done = i;
 }
 
+// KernelSamples::prepare in SIMD lanes (prepare_lane's formulas); returns the samples done.
+std::size_t PrepareBatch(KernelSamples& s, double mach) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t lanes = hn::Lanes(d), n = s.size();
+  const V vm = hn::Set(d, mach), b2 = hn::Set(d, 1.0 - mach * mach), zero = hn::Zero(d), one = hn::Set(d, 1.0),
+          two = hn::Set(d, 2.0), three = hn::Set(d, 3.0), third = hn::Set(d, 1.0 / 3.0),
+          two_thirds = hn::Set(d, 2.0 / 3.0), tiny = hn::Set(d, 1e-12);
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const V x0 = hn::LoadU(d, s.x0_.data() + i), y0 = hn::LoadU(d, s.y0_.data() + i),
+            z0 = hn::LoadU(d, s.z0_.data() + i);
+    const V r1raw = hn::Sqrt(hn::MulAdd(y0, y0, hn::Mul(z0, z0)));
+    const auto online = hn::Le(r1raw, hn::Mul(tiny, hn::Abs(x0)));
+    const V r1 = hn::IfThenElse(online, one, r1raw);
+    const V R = hn::Sqrt(hn::MulAdd(x0, x0, hn::Mul(b2, hn::Mul(r1, r1))));
+    const V inv_R = hn::Div(one, R);
+    const V u1 = hn::IfThenElseZero(hn::Not(online), hn::Div(hn::MulSub(vm, R, x0), hn::Mul(b2, r1)));
+    const V s2 = hn::MulAdd(u1, u1, one), sq = hn::Sqrt(s2), u = hn::Abs(u1), inv_s = hn::Div(one, sq);
+    const V inv_s3 = hn::Mul(hn::Mul(inv_s, inv_s), inv_s), us = hn::Mul(u1, inv_s);
+    const V mr = hn::Mul(hn::Mul(vm, r1), inv_R), r_R = hn::Mul(r1, inv_R);
+    const V g1 = hn::Mul(mr, inv_s), g2 = hn::Mul(hn::Mul(mr, mr), inv_s);
+    const V g3 = hn::Mul(hn::Mul(mr, hn::Add(hn::Add(hn::Mul(hn::Mul(b2, hn::Mul(r_R, r_R)), s2), two), hn::Mul(mr, u1))),
+                         inv_s3);
+    const V f = hn::Div(one, hn::Mul(sq, hn::Add(sq, u)));
+    const V k1s = hn::Sub(hn::Neg(hn::Sub(one, us)), g1);
+    const V k2s = hn::Add(hn::Mul(three, hn::Add(hn::Sub(two_thirds, us), hn::Mul(hn::Mul(hn::Mul(us, us), us), third))), g3);
+    const auto downstream = hn::Gt(x0, zero);
+    const V l1 = hn::IfThenElseZero(hn::And(online, downstream), hn::Set(d, -2.0));
+    const V l2 = hn::IfThenElseZero(hn::And(online, downstream), hn::Set(d, 4.0));
+    const auto off = hn::Not(online);
+    hn::StoreU(r1, d, s.r1_.data() + i);
+    hn::StoreU(u1, d, s.u1_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(off, g1), d, s.g1_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(off, g2), d, s.g2_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(off, g3), d, s.g3_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(off, f), d, s.f_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(off, inv_s3), d, s.f3_.data() + i);
+    hn::StoreU(hn::IfThenElseZero(online, one), d, s.online_.data() + i);
+    hn::StoreU(l1, d, s.limit1_.data() + i);
+    hn::StoreU(l2, d, s.limit2_.data() + i);
+    hn::StoreU(hn::IfThenElse(online, l1, k1s), d, s.k1s_.data() + i);
+    hn::StoreU(hn::IfThenElse(online, l2, k2s), d, s.k2s_.data() + i);
+  }
+  return i;
+}
+
 // Returns the number of leading samples done; the caller finishes the rest with the scalar path.
 std::size_t EvaluateBatch(const KernelSamples& s, double w, int method, bool weighted, double* const* out) {
   std::size_t done = 0;
@@ -224,6 +302,7 @@ HWY_AFTER_NAMESPACE();
 namespace brace::aero::detail {
 
 HWY_EXPORT(EvaluateBatch);
+HWY_EXPORT(PrepareBatch);
 HWY_EXPORT(TargetNameHere);
 
 namespace {
@@ -237,15 +316,37 @@ void scalar_range(const KernelSamples& s, std::size_t from, double w, KernelInte
                        weighted, out);
 }
 
-void require_fit(KernelIntegrals method) {
+void require(const KernelSamples& s, KernelIntegrals method) {
   if (!kernel_batch_supports(method))
     throw ArgumentError("KernelSamples::evaluate: only the exponential fits (kDesmarais, kLaschka) are batched");
+  if (!s.prepared()) throw ArgumentError("KernelSamples::evaluate: prepare() the samples first");
 }
 }  // namespace
 
 void KernelSamples::clear() {
-  for (auto* v : {&x0_, &r1_, &u1_, &g1_, &g2_, &g3_, &f_, &f3_, &online_, &limit1_, &limit2_, &alpha_, &beta_})
-    v->clear();
+  x0_.clear();
+  y0_.clear();
+  z0_.clear();
+  prepared_ = false;
+}
+
+std::size_t KernelSamples::add(double x0, double y0, double z0) {
+  x0_.push_back(x0);
+  y0_.push_back(y0);
+  z0_.push_back(z0);
+  prepared_ = false;
+  return x0_.size() - 1;
+}
+
+void KernelSamples::prepare(double mach) {
+  const std::size_t n = size();
+  for (auto* v : {&r1_, &u1_, &g1_, &g2_, &g3_, &f_, &f3_, &online_, &limit1_, &limit2_, &k1s_, &k2s_})
+    v->resize(n);
+  alpha_.assign(n, 0.0);
+  beta_.assign(n, 0.0);
+  const std::size_t done = HWY_DYNAMIC_DISPATCH(PrepareBatch)(*this, mach);
+  for (std::size_t i = done; i < n; ++i) scalar::prepare_lane(*this, i, mach);
+  prepared_ = true;
 }
 
 void KernelSamples::set_weights(std::size_t i, double alpha, double beta) {
@@ -253,61 +354,16 @@ void KernelSamples::set_weights(std::size_t i, double alpha, double beta) {
   beta_[i] = beta;
 }
 
-std::size_t KernelSamples::add(double x0, double y0, double z0, double mach, double* k1_steady,
-                               double* k2_steady) {
-  const double beta2 = 1.0 - mach * mach;
-  const double r1 = std::sqrt(y0 * y0 + z0 * z0);
-  x0_.push_back(x0);
-  alpha_.push_back(0.0);
-  beta_.push_back(0.0);
-  if (r1 <= 1e-12 * std::abs(x0)) {  // on the line through the sending point along x (kernel.cpp)
-    r1_.push_back(1.0);
-    u1_.push_back(0.0);
-    for (auto* v : {&g1_, &g2_, &g3_, &f_, &f3_}) v->push_back(0.0);
-    online_.push_back(1.0);
-    limit1_.push_back(x0 > 0.0 ? -2.0 : 0.0);
-    limit2_.push_back(x0 > 0.0 ? 4.0 : 0.0);
-    if (k1_steady != nullptr) *k1_steady = limit1_.back();
-    if (k2_steady != nullptr) *k2_steady = limit2_.back();
-    return x0_.size() - 1;
-  }
-  if (!(r1 > 0.0)) {
-    x0_.pop_back();
-    alpha_.pop_back();
-    beta_.pop_back();
-    throw ArgumentError("landahl_kernel: the receiving point coincides with the sending point");
-  }
-  const double R = std::sqrt(x0 * x0 + beta2 * r1 * r1), inv_R = 1.0 / R;
-  const double u1 = (mach * R - x0) / (beta2 * r1);
-  const double s2 = 1.0 + u1 * u1, s = std::sqrt(s2), u = std::abs(u1), inv_s = 1.0 / s;
-  const double inv_s3 = inv_s * inv_s * inv_s, us = u1 * inv_s;  // s^-3, u1/s
-  const double mr = mach * r1 * inv_R, r_R = r1 * inv_R;
-  r1_.push_back(r1);
-  u1_.push_back(u1);
-  g1_.push_back(mr * inv_s);
-  g2_.push_back(mr * mr * inv_s);
-  g3_.push_back(mr * (beta2 * r_R * r_R * s2 + 2.0 + mr * u1) * inv_s3);
-  f_.push_back(1.0 / (s * (s + u)));
-  f3_.push_back(inv_s3);
-  online_.push_back(0.0);
-  limit1_.push_back(0.0);
-  limit2_.push_back(0.0);
-  // omega = 0 (kernel.cpp's steady closed forms): I1 = 1 - u1/s, I2 = 2/3 - u1/s + u1^3/(3 s^3)
-  if (k1_steady != nullptr) *k1_steady = -(1.0 - us) - g1_.back();
-  if (k2_steady != nullptr) *k2_steady = 3.0 * (2.0 / 3.0 - us + us * us * us / 3.0) + g3_.back();
-  return x0_.size() - 1;
-}
-
 void KernelSamples::evaluate(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                              double* p2_im) const {
-  require_fit(method);
+  require(*this, method);
   double* const out[4] = {p1_re, p1_im, p2_re, p2_im};
   const std::size_t done = HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), false, out);
   scalar_range(*this, done, w, method, false, out);
 }
 
 void KernelSamples::evaluate_weighted(double w, KernelIntegrals method, double* re, double* im) const {
-  require_fit(method);
+  require(*this, method);
   double* const out[4] = {re, im, nullptr, nullptr};
   const std::size_t done = HWY_DYNAMIC_DISPATCH(EvaluateBatch)(*this, w, static_cast<int>(method), true, out);
   scalar_range(*this, done, w, method, true, out);
@@ -315,7 +371,7 @@ void KernelSamples::evaluate_weighted(double w, KernelIntegrals method, double* 
 
 void KernelSamples::evaluate_scalar(double w, KernelIntegrals method, double* p1_re, double* p1_im, double* p2_re,
                                     double* p2_im) const {
-  require_fit(method);
+  require(*this, method);
   double* const out[4] = {p1_re, p1_im, p2_re, p2_im};
   scalar_range(*this, 0, w, method, false, out);
 }

@@ -24,12 +24,14 @@ namespace brace::aero::detail {
 class KernelSamples {
  public:
   void clear();
-  /// Adds the sample (x0, y0, z0) [m] (receiving minus sending point) at Mach `mach`
-  /// (0 <= M < 1, unchecked: the caller validated it); returns its index. Throws ArgumentError
-  /// when the two points coincide, as landahl_kernel does. With k1_steady, k2_steady given, also
-  /// the steady kernel there (K1, K2 at omega = 0, real: landahl_kernel's closed form).
-  std::size_t add(double x0, double y0, double z0, double mach, double* k1_steady = nullptr,
-                  double* k2_steady = nullptr);
+  /// Adds the sample (x0, y0, z0) [m] (receiving minus sending point); returns its index.
+  std::size_t add(double x0, double y0, double z0);
+  /// Computes the frequency-independent part of every sample at Mach `mach` (0 <= M < 1,
+  /// unchecked: the caller validated it), in SIMD lanes, and the steady kernel there (k1s_, k2s_:
+  /// K1, K2 at omega = 0, landahl_kernel's closed form). Needed before evaluate; resets the weights.
+  /// Coincident points count as on the line (limit 0), as in landahl_kernel.
+  void prepare(double mach);
+  [[nodiscard]] bool prepared() const { return prepared_; }
   [[nodiscard]] std::size_t size() const { return x0_.size(); }
 
   /// P1 and P2 (above) at omega/U = w > 0 [1/m] for every sample, by the fit `method`
@@ -52,8 +54,11 @@ class KernelSamples {
   // Per sample (public for the SIMD translation unit): x0, r1, u1; g1 = M r1 / (R s),
   // g2 = M^2 r1^2 / (R^2 s), g3 = M r1 (beta^2 r1^2/R^2 (1 + u1^2) + 2 + M r1 u1/R) / (R s^3) with
   // s = sqrt(1 + u1^2); f = 1 - u/s, f3 = s^-3 at u = |u1|; on-line samples (r1 <= 1e-12 |x0|)
-  // carry limit1, limit2 (K1, K2 there) and online = 1, with harmless r1 = 1, u1 = 0 otherwise.
-  std::vector<double> x0_, r1_, u1_, g1_, g2_, g3_, f_, f3_, online_, limit1_, limit2_, alpha_, beta_;
+  // carry limit1, limit2 (K1, K2 there) and online = 1, with harmless r1 = 1, u1 = 0 otherwise;
+  // k1s, k2s the steady kernel; alpha, beta the weights of evaluate_weighted.
+  std::vector<double> x0_, y0_, z0_, r1_, u1_, g1_, g2_, g3_, f_, f3_, online_, limit1_, limit2_, k1s_, k2s_, alpha_,
+      beta_;
+  bool prepared_ = false;
 };
 
 /// Whether KernelSamples::evaluate supports the method (the two exponential fits).

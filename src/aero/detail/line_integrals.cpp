@@ -4,22 +4,31 @@
 
 namespace brace::aero::detail {
 
+namespace {
+// The antiderivatives from at = atan(v/z) and lq = ln(v^2 + z^2), z > 0.
+std::array<double, 5> planar_from(double v, double z, double at, double lq) noexcept {
+  const double z2 = z * z;
+  return {at / z, 0.5 * lq, v - z * at, 0.5 * v * v - 0.5 * z2 * lq, v * v * v / 3.0 - z2 * v + z2 * z * at};
+}
+
+std::array<double, 5> nonplanar_from(double v, double z, double at, double lq) noexcept {
+  const double z2 = z * z;
+  const double q = v * v + z2;
+  return {v / (2.0 * z2 * q) + at / (2.0 * z2 * z), -1.0 / (2.0 * q), at / (2.0 * z) - v / (2.0 * q),
+          0.5 * lq + z2 / (2.0 * q), v - 1.5 * z * at + z2 * v / (2.0 * q)};
+}
+}  // namespace
+
 std::array<double, 5> planar_antiderivatives(double v, double z) noexcept {
   if (z == 0.0) {
     if (v == 0.0) return {0.0, 0.0, v, 0.5 * v * v, v * v * v / 3.0};
     return {-1.0 / v, std::log(std::abs(v)), v, 0.5 * v * v, v * v * v / 3.0};
   }
-  const double z2 = z * z;
-  const double lq = std::log(v * v + z2);
-  const double at = std::atan(v / z);
-  return {at / z, 0.5 * lq, v - z * at, 0.5 * v * v - 0.5 * z2 * lq, v * v * v / 3.0 - z2 * v + z2 * z * at};
+  return planar_from(v, z, std::atan(v / z), std::log(v * v + z * z));
 }
 
 std::array<double, 5> nonplanar_antiderivatives(double v, double z) noexcept {
-  const double z2 = z * z;
-  const double q = v * v + z2, at = std::atan(v / z);
-  return {v / (2.0 * z2 * q) + at / (2.0 * z2 * z), -1.0 / (2.0 * q), at / (2.0 * z) - v / (2.0 * q),
-          0.5 * std::log(q) + z2 / (2.0 * q), v - 1.5 * z * at + z2 * v / (2.0 * q)};
+  return nonplanar_from(v, z, std::atan(v / z), std::log(v * v + z * z));
 }
 
 LineIntegrals line_integrals(double yb, double zb, double e) noexcept {
@@ -31,11 +40,20 @@ LineIntegrals line_integrals(double yb, double zb, double e) noexcept {
     return planar_antiderivatives(v, L.coplanar ? 0.0 : z);
   };
   const double v1 = e - yb, v0 = -e - yb;
-  const auto p1 = planar(v1), p0 = planar(v0);
-  for (int p = 0; p < 5; ++p) L.planar[p] = p1[p] - p0[p];
-  if (!L.coplanar) {
-    const auto n1 = nonplanar_antiderivatives(v1, z), n0 = nonplanar_antiderivatives(v0, z);
-    for (int p = 0; p < 5; ++p) L.nonplanar[p] = n1[p] - n0[p];
+  if (L.coplanar) {
+    const auto p1 = planar(v1), p0 = planar(v0);
+    for (int p = 0; p < 5; ++p) L.planar[p] = p1[p] - p0[p];
+    return L;
+  }
+  // both families at once: one atan and one log per end
+  for (int end = 0; end < 2; ++end) {
+    const double v = end == 0 ? v1 : v0, sign = end == 0 ? 1.0 : -1.0;
+    const double at = std::atan(v / z), lq = std::log(v * v + z * z);
+    const auto pl = planar_from(v, z, at, lq), np = nonplanar_from(v, z, at, lq);
+    for (int p = 0; p < 5; ++p) {
+      L.planar[p] += sign * pl[p];
+      L.nonplanar[p] += sign * np[p];
+    }
   }
   return L;
 }

@@ -64,7 +64,8 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
   for (const auto method : {aero::KernelIntegrals::kDesmarais, aero::KernelIntegrals::kLaschka}) {
     for (double mach : {0.0, 0.5, 0.8, 0.95}) {
       aero::detail::KernelSamples ks;
-      for (const Sample& p : pts) ks.add(p.x0, p.y0, p.z0, mach);
+      for (const Sample& p : pts) ks.add(p.x0, p.y0, p.z0);
+      ks.prepare(mach);
       for (double w : {0.01, 0.7, 5.0, 40.0}) {
         std::vector<cd> r1, r2;
         double theta = 0.0;  // the largest phase, w |x0| + k |u1|
@@ -90,6 +91,16 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
         double worst = 0.0;
         for (int64_t t : targets) {
           hwy::SetSupportedTargetsForTest(t);
+          ks.prepare(mach);  // the set-up in this target's lanes too
+          if (w == 0.01 && method == aero::KernelIntegrals::kDesmarais) {  // the steady kernel of prepare
+            double es = 0.0, big = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+              const aero::KernelParts k0 = aero::landahl_kernel(pts[i].x0, pts[i].y0, pts[i].z0, 0.0, mach, method);
+              es = std::max({es, std::abs(ks.k1s_[i] - k0.k1.real()), std::abs(ks.k2s_[i] - k0.k2.real())});
+              big = std::max({big, std::abs(k0.k1), std::abs(k0.k2)});
+            }
+            EXPECT_LT(es, 1e-14 * big) << "steady kernel, " << hwy::TargetName(t) << ", M " << mach;
+          }
           ks.evaluate(w, method, a.data(), b.data(), c.data(), d.data());
           const double e = std::max(max_relative(a, b, r1, n), max_relative(c, d, r2, n));
           worst = std::max(worst, e);
@@ -107,7 +118,8 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
 // computed by the scalar formulas, bit for bit those of evaluate_scalar.
 TEST(KernelBatch, PhasesBeyondTheVectorSineRangeFallBackToTheScalarFormulas) {
   aero::detail::KernelSamples ks;
-  for (int i = 0; i < 64; ++i) ks.add(i == 37 ? 1e4 : 0.3 * i - 9.0, 2.0 + 0.01 * i, 0.1, 0.7);
+  for (int i = 0; i < 64; ++i) ks.add(i == 37 ? 1e4 : 0.3 * i - 9.0, 2.0 + 0.01 * i, 0.1);
+  ks.prepare(0.7);
   const std::size_t n = ks.size();
   std::vector<double> a(n), b(n), c(n), d(n), a2(n), b2(n), c2(n), d2(n);
   ks.evaluate(40.0, aero::KernelIntegrals::kDesmarais, a.data(), b.data(), c.data(), d.data());
