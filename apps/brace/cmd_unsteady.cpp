@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 enum class AicFormat { kNpy, kCsv, kNone };
 
 int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat format, bool write_vtk,
-                 nlohmann::json& results, std::vector<std::string>& written) {
+                 double aic_memory_mib, nlohmann::json& results, std::vector<std::string>& written) {
   if (!in.unsteady)
     throw InputError(SourceLocation{in.source, 0, 0, "aerodynamics.unsteady"},
                      "the aerodynamics section has no 'unsteady' subsection (docs/model-format.md)");
@@ -100,8 +100,13 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
     ao.mach = u.mach;
     ao.reference_semichord = opt.reference_semichord;
     ao.integrals = u.integrals;
-    set = aero::compute_gaf_set(mesh, aero::unsteady_aic_provider(mesh, ao), u.reduced_frequencies, u.motions, opt,
-                                observer);
+    // D(k) in sets (the pair geometry once per set), as many matrices per set as the memory budget holds
+    const std::size_t chunk = aero::aic_chunk_size(mesh.n_panel(), aic_memory_mib * 1024.0 * 1024.0);
+    const double mib = 16.0 * mesh.n_panel() * static_cast<double>(mesh.n_panel()) / (1024.0 * 1024.0);
+    std::cout << fmt::format("  influence matrices: {:.1f} MiB each, {} per set (--aic-memory {} MiB)\n", mib,
+                             std::min(chunk, nk), aic_memory_mib);
+    set = aero::compute_gaf_set(mesh, aero::unsteady_aic_set_provider(mesh, ao), u.reduced_frequencies, u.motions,
+                                opt, chunk, observer);
   }
 
   for (const auto& f : set.frequencies) {
@@ -138,6 +143,7 @@ int run_unsteady(const io::AeroInput& in, const std::string& out, AicFormat form
                         {"reference_chord_m", refc},
                         {"reference_semichord_m", opt.reference_semichord},
                         {"reduced_frequencies", u.reduced_frequencies},
+                        {"aic_memory_mib", aic_memory_mib},
                         {"aic_format", format == AicFormat::kNpy   ? "npy"
                                        : format == AicFormat::kCsv ? "csv"
                                                                    : "none"}};
@@ -181,6 +187,7 @@ void register_unsteady(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>("brace-unsteady");
   auto format = std::make_shared<std::string>("npy");
   auto no_vtk = std::make_shared<bool>(false);
+  auto aic_memory = std::make_shared<double>(1024.0);
   sub->add_option("model", *model, "model file with an 'aerodynamics.unsteady' section (docs/model-format.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -188,14 +195,18 @@ void register_unsteady(CLI::App& app, int& exit_code) {
   sub->add_option("--format", *format, "format of the influence matrices: npy (NumPy, default), csv, none")
       ->check(CLI::IsMember({"npy", "csv", "none"}));
   sub->add_flag("--no-vtk", *no_vtk, "do not write the complex pressures as VTK");
-  sub->callback([model, out, format, no_vtk, &exit_code] {
+  sub->add_option("--aic-memory", *aic_memory,
+                  "memory for influence matrices computed together [MiB] (default 1024): the k in sets of as many "
+                  "N x N complex matrices as fit, the pair geometry once per set")
+      ->check(CLI::PositiveNumber);
+  sub->callback([model, out, format, no_vtk, aic_memory, &exit_code] {
     check_output_folder(*out, "brace unsteady");
     const io::AeroInput in = io::read_aero_yaml_file(*model);
     std::cout << "brace unsteady: " << (in.name.empty() ? *model : in.name) << "\n";
     nlohmann::json results{{"model", in.name}, {"source", in.source}};
     std::vector<std::string> written;
     const AicFormat f = *format == "csv" ? AicFormat::kCsv : *format == "none" ? AicFormat::kNone : AicFormat::kNpy;
-    const int code = run_unsteady(in, *out, f, !*no_vtk, results, written);
+    const int code = run_unsteady(in, *out, f, !*no_vtk, *aic_memory, results, written);
     write_results_folder(*out, "unsteady.json", results, written, *model, results["options"]);
     exit_code = code;
   });

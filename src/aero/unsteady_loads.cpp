@@ -2,12 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
 
+#include "brace/core/dense_lu.hpp"
 #include "brace/core/error.hpp"
 #include "brace/core/text.hpp"
 
@@ -274,15 +276,15 @@ UnsteadyLoads solve_unsteady(const geometry::Mesh& mesh, const Eigen::MatrixXcd&
   Eigen::MatrixXcd W(n, static_cast<Eigen::Index>(samples.size()));
   for (std::size_t j = 0; j < samples.size(); ++j)
     W.col(static_cast<Eigen::Index>(j)) = normalwash(samples[j], k, options.reference_semichord);
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(aic);
-  const double rcond = lu.rcond();
+  const DenseLu<Eigen::MatrixXcd> f = factorise(aic);
+  const double rcond = f.rcond;
   if (!(rcond > 1e-14)) {
     out.status = Status::kSingular;
     out.message = "the influence matrix at k = " + num(k) + " is singular (reciprocal condition estimate " +
                   num(rcond) + "): coincident or overlapping panels?";
     return out;
   }
-  const Eigen::MatrixXcd cp = lu.solve(W);
+  const Eigen::MatrixXcd cp = f.lu.solve(W);
   if (!cp.allFinite()) {
     out.status = Status::kNoSolution;
     out.message = "the pressures at k = " + num(k) + " are not finite";
@@ -310,25 +312,52 @@ std::vector<MotionSamples> sample_all(const geometry::Mesh& mesh, const std::vec
 GafSet compute_gaf_set(const geometry::Mesh& mesh, const AicProvider& provider, std::span<const double> ks,
                        const std::vector<Motion>& motions, const UnsteadyOptions& options,
                        const FrequencyObserver& observer) {
+  if (!provider) throw ArgumentError("compute_gaf_set: no influence-matrix provider");
+  const AicSetProvider one_at_a_time = [&provider](const std::vector<double>& chunk) {
+    std::vector<Eigen::MatrixXcd> out;
+    for (double k : chunk) out.push_back(provider(k));
+    return out;
+  };
+  return compute_gaf_set(mesh, one_at_a_time, ks, motions, options, 1, observer);
+}
+
+GafSet compute_gaf_set(const geometry::Mesh& mesh, const AicSetProvider& provider, std::span<const double> ks,
+                       const std::vector<Motion>& motions, const UnsteadyOptions& options,
+                       std::size_t matrices_per_call, const FrequencyObserver& observer) {
   options.validate();
   if (!provider) throw ArgumentError("compute_gaf_set: no influence-matrix provider");
   if (ks.empty()) throw ArgumentError("compute_gaf_set: no reduced frequency given");
+  if (matrices_per_call == 0) throw ArgumentError("compute_gaf_set: matrices_per_call must be >= 1");
   for (double k : ks)
     if (!(k >= 0.0) || !std::isfinite(k))
       throw ArgumentError("compute_gaf_set: reduced frequency " + num(k) + " must be finite and >= 0");
   GafSet set;
   const std::vector<MotionSamples> samples = sample_all(mesh, motions, set.motion_names);
-  for (std::size_t i = 0; i < ks.size(); ++i) {
-    const Eigen::MatrixXcd D = provider(ks[i]);
-    UnsteadyLoads L = solve_unsteady(mesh, D, ks[i], samples, set.motion_names, options);
-    if (observer) observer(i, ks[i], D, L);
-    if (L.status != Status::kSuccess && set.status == Status::kSuccess) {
-      set.status = L.status;
-      set.message = L.message;
+  for (std::size_t i0 = 0; i0 < ks.size(); i0 += matrices_per_call) {
+    const std::size_t i1 = std::min(ks.size(), i0 + matrices_per_call);
+    std::vector<Eigen::MatrixXcd> chunk = provider(std::vector<double>(ks.begin() + static_cast<std::ptrdiff_t>(i0),
+                                                                       ks.begin() + static_cast<std::ptrdiff_t>(i1)));
+    if (chunk.size() != i1 - i0)
+      throw ArgumentError("compute_gaf_set: the provider returned " + std::to_string(chunk.size()) +
+                          " matrices for " + std::to_string(i1 - i0) + " reduced frequencies");
+    for (std::size_t i = i0; i < i1; ++i) {
+      Eigen::MatrixXcd D = std::move(chunk[i - i0]);
+      UnsteadyLoads L = solve_unsteady(mesh, D, ks[i], samples, set.motion_names, options);
+      if (observer) observer(i, ks[i], D, L);
+      if (L.status != Status::kSuccess && set.status == Status::kSuccess) {
+        set.status = L.status;
+        set.message = L.message;
+      }
+      set.frequencies.push_back(std::move(L));
+      D = Eigen::MatrixXcd();  // its memory back before the next
     }
-    set.frequencies.push_back(std::move(L));
   }
   return set;
+}
+
+std::size_t aic_chunk_size(int n_panel, double budget_bytes) {
+  const double one = 16.0 * static_cast<double>(n_panel) * static_cast<double>(n_panel);
+  return static_cast<std::size_t>(std::max(1.0, std::floor(budget_bytes / std::max(one, 1.0))));
 }
 
 std::string GafSet::report() const {

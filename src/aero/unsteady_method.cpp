@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "brace/aero/doublet_lattice.hpp"
 #include "brace/aero/doublet_point.hpp"
@@ -177,6 +178,15 @@ AicProvider unsteady_aic_provider(const geometry::Mesh& mesh, const UnsteadyAero
   if (options.method == UnsteadyMethod::kDlm || options.method == UnsteadyMethod::kDlmQuartic)
     return dlm_aic_provider(mesh, dlm_options(options));  // one k at a time, as doublet_lattice_aic
   return [mesh, options](double k) { return std::move(unsteady_aic_set(mesh, {k}, options).front()); };
+}
+
+AicSetProvider unsteady_aic_set_provider(const geometry::Mesh& mesh, const UnsteadyAeroOptions& options) {
+  options.validate();
+  if (!has_aic(options.method))
+    throw ArgumentError(std::string("unsteady method '") + to_string(options.method) +
+                        "' has no pressure influence matrix D(k)");
+  auto m = std::make_shared<const geometry::Mesh>(mesh);
+  return [m, options](const std::vector<double>& ks) { return unsteady_aic_set(*m, ks, options); };
 }
 
 struct AicCache::Entry {

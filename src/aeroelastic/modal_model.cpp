@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "brace/core/dense_lu.hpp"
 #include "brace/core/error.hpp"
 
 namespace brace::aeroelastic {
@@ -129,12 +130,12 @@ std::vector<Eigen::MatrixXcd> gaf_each(const ModalShapes& s, const geometry::Mes
     if (aic[m].rows() != np || aic[m].cols() != np)
       throw ArgumentError("generalized forces: influence matrix " + std::to_string(m) + " is not " +
                           std::to_string(np) + " x " + std::to_string(np));
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(aic[m]);
-    const double rc = lu.rcond();
+    const DenseLu<Eigen::MatrixXcd> f = factorise(aic[m]);
+    const double rc = f.rcond;
     if (!(rc > 1e-14))
       throw ArgumentError("generalized forces: D(" + label(m) + ") is singular (reciprocal condition " +
                           std::to_string(rc) + ")");
-    out.push_back(hl * lu.solve(normalwash(m)));
+    out.push_back(hl * f.lu.solve(normalwash(m)));
   }
   return out;
 }

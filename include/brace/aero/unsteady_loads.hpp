@@ -108,6 +108,10 @@ struct MotionSamples {
 /// Any method that gives the influence matrix D(k) (N x N, D dCp = w/U) of a fixed mesh.
 using AicProvider = std::function<Eigen::MatrixXcd(double reduced_frequency)>;
 
+/// D(k) at several reduced frequencies in one call (a method's *_aic_set: the pair geometry
+/// computed once for all of them), in the order given.
+using AicSetProvider = std::function<std::vector<Eigen::MatrixXcd>(const std::vector<double>& reduced_frequencies)>;
+
 /// The classic DLM (doublet_lattice_aic) of a copy of `mesh` with `options` (validated now).
 [[nodiscard]] AicProvider dlm_aic_provider(const geometry::Mesh& mesh, const DlmOptions& options);
 
@@ -180,5 +184,16 @@ using FrequencyObserver = std::function<void(std::size_t i_k, double reduced_fre
 [[nodiscard]] GafSet compute_gaf_set(const geometry::Mesh& mesh, const AicProvider& provider,
                                      std::span<const double> reduced_frequencies, const std::vector<Motion>& motions,
                                      const UnsteadyOptions& options, const FrequencyObserver& observer = {});
+
+/// The same with a set provider: the reduced frequencies in chunks of at most
+/// `matrices_per_call` (>= 1; aic_chunk_size gives it from a memory budget), each chunk one
+/// provider call, then one LU and solve per k. Same results as one k at a time.
+[[nodiscard]] GafSet compute_gaf_set(const geometry::Mesh& mesh, const AicSetProvider& provider,
+                                     std::span<const double> reduced_frequencies, const std::vector<Motion>& motions,
+                                     const UnsteadyOptions& options, std::size_t matrices_per_call,
+                                     const FrequencyObserver& observer = {});
+
+/// How many complex N x N matrices fit in `budget_bytes` (16 N^2 bytes each), at least 1.
+[[nodiscard]] std::size_t aic_chunk_size(int n_panel, double budget_bytes);
 
 }  // namespace brace::aero

@@ -92,6 +92,10 @@ struct UnsteadyMethodInfo {
 /// D(k) one k at a time (compute_gaf_set's provider): the method at a single k. Throws as above.
 [[nodiscard]] AicProvider unsteady_aic_provider(const geometry::Mesh& mesh, const UnsteadyAeroOptions& options);
 
+/// D(k) at a set of k per call (compute_gaf_set's set provider): unsteady_aic_set on a copy of
+/// the mesh. Throws as above.
+[[nodiscard]] AicSetProvider unsteady_aic_set_provider(const geometry::Mesh& mesh, const UnsteadyAeroOptions& options);
+
 /// Reuse of AIC sets between analyses (the with/without-P Kg cases of one run, the points of a
 /// study that keep the planform, the Machs an envelope revisits). The key is the exact geometry
 /// of every panel (corners, vortex points, control points, normals, bit for bit), the

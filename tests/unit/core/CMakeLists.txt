@@ -3,3 +3,4 @@ brace_add_test(core_rational_integral SOURCES test_rational_integral.cpp LIBS br
 brace_add_test(core_gauss_legendre SOURCES test_gauss_legendre.cpp LIBS brace::core LABELS unit)
 brace_add_test(core_special_functions SOURCES test_special_functions.cpp LIBS brace::core Boost::headers LABELS unit)
 brace_add_test(core_text SOURCES test_text.cpp LIBS brace::core LABELS unit)
+brace_add_test(core_dense_lu SOURCES test_dense_lu.cpp LIBS brace::core LABELS unit)
