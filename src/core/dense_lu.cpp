@@ -12,8 +12,8 @@ template <class Matrix, class Gecon>
 DenseLu<Matrix> factorise_with(const Matrix& A, Gecon gecon) {
   if (A.rows() != A.cols()) throw ArgumentError("factorise: the matrix is not square");
   DenseLu<Matrix> out;
+  if (A.size() == 0 || !A.allFinite()) return out;  // (getrf's pivot search is undefined on NaN)
   out.lu.compute(A);
-  if (A.size() == 0 || !A.allFinite()) return out;
   const double anorm = A.cwiseAbs().colwise().sum().maxCoeff();
   if (!(anorm > 0.0)) return out;
   double rcond = 0.0;

@@ -17,8 +17,8 @@ struct DenseLu {
   double rcond = 0.0;  ///< reciprocal condition number in the 1-norm (estimate); 0 when singular
 };
 
-/// Factorises the square matrix A and estimates 1 / (||A||_1 ||A^-1||_1). A non-finite A gives
-/// rcond = 0 (callers test rcond > tolerance before solving).
+/// Factorises the square matrix A and estimates 1 / (||A||_1 ||A^-1||_1). A non-finite or empty
+/// A is not factorised and gives rcond = 0: callers test rcond > tolerance before solving.
 [[nodiscard]] DenseLu<Eigen::MatrixXcd> factorise(const Eigen::MatrixXcd& A);
 [[nodiscard]] DenseLu<Eigen::MatrixXd> factorise(const Eigen::MatrixXd& A);
 
