@@ -88,6 +88,8 @@ void BM_Flutter(benchmark::State& state) {
   const Model& m = model();
   aeroelastic::FlutterOptions o;
   o.method = static_cast<aeroelastic::FlutterMethod>(state.range(0));
+  o.pk_continuation = state.range(1) == 1;
+  if (o.method == aeroelastic::FlutterMethod::kPK) state.SetLabel(o.pk_continuation ? "continuation" : "state matrix");
   o.densities = {0.5};
   for (int i = 0; i < 200; ++i) o.velocities.push_back(20.0 + 2.0 * i);
   if (o.method == aeroelastic::FlutterMethod::kK || o.method == aeroelastic::FlutterMethod::kKE)
@@ -170,10 +172,11 @@ void BM_Chain(benchmark::State& state) {
 
 BENCHMARK(BM_Chain)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Flutter)
-    ->Arg(static_cast<int>(aeroelastic::FlutterMethod::kPK))
-    ->Arg(static_cast<int>(aeroelastic::FlutterMethod::kK))
-    ->Arg(static_cast<int>(aeroelastic::FlutterMethod::kKE))
-    ->Arg(static_cast<int>(aeroelastic::FlutterMethod::kPRational))
+    ->Args({static_cast<int>(aeroelastic::FlutterMethod::kPK), 0})
+    ->Args({static_cast<int>(aeroelastic::FlutterMethod::kPK), 1})
+    ->Args({static_cast<int>(aeroelastic::FlutterMethod::kK), 0})
+    ->Args({static_cast<int>(aeroelastic::FlutterMethod::kKE), 0})
+    ->Args({static_cast<int>(aeroelastic::FlutterMethod::kPRational), 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_MAIN();

@@ -147,6 +147,9 @@ bool same_root(const PkRoot& a, const PkRoot& c, double tol) {
   return ja == a.pick && jc == c.pick;
 }
 
+// two PK roots closer than this (relative) may be one eigenvalue claimed twice
+double coincide_tol_of(double tolerance) { return std::clamp(1e3 * tolerance, 1e-5, 1e-2); }
+
 // ------------------------------------------------------------------------------------ PK
 FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const FlutterOptions& o, int n_track) {
   FlutterResult res;
@@ -164,13 +167,16 @@ FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const Flutt
   // lift deficiency), so a linear extrapolation shifts it by more than the O(k_min) of holding
   // it, and breaks the consistency of the quasi-steady lift of plunge rate (Q^I/k) and of pitch
   // (Q^R) that keeps the kinematic zero roots of a free-free model at zero.
-  auto roots_at = [&](double k, double V, double rho, double q, bool* ext) {
+  auto effective = [&](double k, double V, double rho, double q, bool* ext, MatrixXd& Beff, MatrixXd& Keff) {
     const bool below = gaf.k.front() > 0.0 && k < gaf.k.front();
     const double k_eval = below ? gaf.k.front() : std::max(k, k_small);
     const MatrixXcd Q = gaf.at(k_eval, ext);
-    const MatrixXd QI_over_k = Q.imag() / k_eval;
-    const MatrixXd Beff = B - 0.5 * rho * b * V * QI_over_k;
-    const MatrixXd Keff = s.stiffness - q * Q.real();
+    Beff = B - (0.5 * rho * b * V / k_eval) * Q.imag();
+    Keff = s.stiffness - q * Q.real();
+  };
+  auto roots_at = [&](double k, double V, double rho, double q, bool* ext) {
+    MatrixXd Beff, Keff;
+    effective(k, V, rho, q, ext, Beff, Keff);
     MatrixXd A = MatrixXd::Zero(2 * n, 2 * n);
     A.topRightCorner(n, n).setIdentity();
     A.bottomLeftCorner(n, n) = -Minv * Keff;
@@ -210,6 +216,61 @@ FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const Flutt
     out.iterations = std::min(it, o.max_iterations);
     return out;
   };
+  // The continuation (FlutterOptions::pk_continuation): from the start p and the branch's
+  // previous shape u0, Newton steps x = T(p)^-1 T'(p) u, p <- p - 1/(c^H x), u <- x/(c^H x)
+  // (c = u0, c^H u = 1) with T(p) = M p^2 + B_eff(k) p + K_eff(k) at k = |Im p| b / V of the
+  // step. Converged when the step is below 1e-12 |p| and k agrees with the last to the
+  // tolerance. False (the caller falls back) when it does not converge or the root is not
+  // plainly this branch's.
+  const MatrixXcd Mc = s.mass.cast<cd>();
+  auto continue_root = [&](cd p, const VectorXcd& u0, double V, double rho, double q, const std::vector<cd>& taken,
+                           PkRoot& out) {
+    if (u0.size() != n || !(p.imag() > 0.0)) return false;
+    const cd cn = u0.squaredNorm();
+    VectorXcd u = u0 / cn;  // u0^H u = 1
+    const cd start = p;
+    double k_last = std::abs(p.imag()) * b / V;
+    bool ext_any = false, converged = false;
+    int it = 0;
+    MatrixXd Beff, Keff;
+    for (it = 1; it <= o.max_iterations; ++it) {
+      const double k = std::abs(p.imag()) * b / V;
+      bool ext = false;
+      effective(k, V, rho, q, &ext, Beff, Keff);
+      ext_any = ext;
+      const MatrixXcd T = (p * p) * Mc + p * Beff.cast<cd>() + Keff.cast<cd>();
+      const VectorXcd rhs = ((2.0 * p) * Mc + Beff.cast<cd>()) * u;
+      const VectorXcd x = T.partialPivLu().solve(rhs);
+      const cd denom = u0.dot(x);  // u0^H x
+      if (!x.allFinite() || !(std::abs(denom) > 0.0) || !std::isfinite(std::abs(denom))) return false;
+      const cd step = 1.0 / denom;
+      p -= step;
+      u = x / denom;
+      const double k_new = std::abs(p.imag()) * b / V;
+      if (std::abs(step) <= 1e-12 * std::abs(p) && std::abs(k_new - k) <= o.tolerance * std::max(k_new, 1e-3) &&
+          std::abs(k_new - k_last) <= o.tolerance * std::max(k_new, 1e-3)) {
+        converged = true;
+        break;
+      }
+      k_last = k;
+    }
+    if (!converged) return false;
+    // plainly this branch's: oscillatory, near the start, the shape like the previous one,
+    // and no other branch's root near it
+    if (!(p.imag() > 1e-3 * std::abs(p))) return false;
+    const double scale = std::max(std::abs(start), 1e-12);
+    if (std::abs(p - start) / scale + (1.0 - mac(u0, u)) > 0.05) return false;
+    for (const cd& t : taken)
+      if (std::abs(t - p) <= coincide_tol_of(o.tolerance) * std::max(scale, std::abs(p))) return false;
+    out.roots.values = VectorXcd::Constant(1, p);
+    out.roots.shapes = u;
+    out.pick = 0;
+    out.p = p;
+    out.converged = true;
+    out.extrapolated = ext_any;
+    out.iterations = it;
+    return true;
+  };
   std::vector<cd> guess(n_track), before(n_track);  // the last two converged roots of each branch
   std::vector<bool> has_before(n_track, false);
   std::vector<VectorXcd> prev_shape(n_track);
@@ -232,12 +293,13 @@ FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const Flutt
   int n_unconverged = 0, n_extrapolated = 0, n_moved = 0, n_shared = 0;
   std::ostringstream moved_first, shared_first;
   // two roots closer than this (relative) may be one eigenvalue claimed twice
-  const double coincide_tol = std::clamp(1e3 * o.tolerance, 1e-5, 1e-2);
+  const double coincide_tol = coincide_tol_of(o.tolerance);
   for (std::size_t iv = 0; iv < o.velocities.size(); ++iv) {
     const double V = o.velocities[iv], rho = density_at(o, iv), q = 0.5 * rho * V * V;
     std::vector<cd> taken;
     std::vector<PkRoot> sol(n_track);
     std::vector<cd> start(n_track);
+    std::vector<bool> local(n_track, false);  // solved by the continuation
     const std::vector<bool> oscillatory = was_oscillatory;  // as the condition began
     for (int r = 0; r < n_track; ++r) {
       // start from the linear extrapolation of the branch's last two roots (in the sweep
@@ -281,8 +343,26 @@ FlutterResult solve_pk(const ModalStructure& s, const GafTable& gaf, const Flutt
         if (extrapolated.imag() >= 0.0) p = extrapolated;
       }
       start[r] = p;
-      sol[r] = iterate(p, V, rho, q, taken, prev_shape[r].size() ? &prev_shape[r] : nullptr, oscillatory[r]);
+      local[r] = o.pk_continuation && iv >= 1 && oscillatory[r] && prev_shape[r].size() == n &&
+                 continue_root(p, prev_shape[r], V, rho, q, taken, sol[r]);
+      if (!local[r])
+        sol[r] = iterate(p, V, rho, q, taken, prev_shape[r].size() ? &prev_shape[r] : nullptr, oscillatory[r]);
       if (sol[r].pick >= 0) taken.push_back(sol[r].p);
+    }
+    // A continued root near another branch's root: solved again by the state-matrix iteration,
+    // whose whole spectrum the two-branches-on-one-root check below needs.
+    for (int r = 0; r < n_track; ++r) {
+      if (!local[r]) continue;
+      bool near = false;
+      for (int c = 0; c < n_track && !near; ++c)
+        near = c != r && sol[c].pick >= 0 &&
+               std::abs(sol[c].p - sol[r].p) <= coincide_tol * std::max({std::abs(sol[r].p), std::abs(sol[c].p), 1e-300});
+      if (!near) continue;
+      std::vector<cd> others;
+      for (int c = 0; c < r; ++c)
+        if (sol[c].pick >= 0) others.push_back(sol[c].p);
+      sol[r] = iterate(start[r], V, rho, q, others, &prev_shape[r], oscillatory[r]);
+      local[r] = false;
     }
     // Two branches on one root: the matching iteration of each finds a fixed point of its own
     // k(p), and from two starts nearer the same root both may reach it (a mode lost, silently).

@@ -63,6 +63,14 @@ struct FlutterOptions {
   std::vector<double> reduced_frequencies;
   int max_iterations = 60;           ///< PK: per root and velocity
   double tolerance = 1e-7;           ///< PK: on k, relative to max(k, 1e-3)
+  /// PK after the first flight condition: each branch continued from its previous root and shape
+  /// by Newton on the quadratic eigenproblem (M p^2 + B_eff(k) p + K_eff(k)) u = 0 with k updated
+  /// each step (nonlinear inverse iteration, A. Ruhe, SIAM J. Numer. Anal. 10(4), 1973: one n x n
+  /// complex LU per step instead of the 2n x 2n state matrix's eigensolve), accepted only where
+  /// the branch's identity is plain (an oscillatory root near the extrapolated start, its shape
+  /// like the previous one, no other branch near it); elsewhere the state-matrix iteration. Same
+  /// roots to the tolerance (tests/unit/aeroelastic). false: the state-matrix iteration always.
+  bool pk_continuation = true;
   /// Modal structural damping enters PK as the equivalent viscous B_ii += g omega_i M_ii
   /// (NASTRAN's KDAMP = 1) and K/KE as K_ii (1 + i g) (their definition of g).
   std::vector<double> rational_lags;  ///< PRational: beta_j (reduced); empty = 4 lags spread over the table
