@@ -357,3 +357,78 @@ TEST(Flutter, PkRootSharedByTwoBranchesThatCannotBeSeparatedIsFlagged) {
   for (const auto& n : r.notes) noted = noted || n.find("another branch's root") != std::string::npos;
   EXPECT_TRUE(noted) << r.report();
 }
+
+namespace {
+// Every root of every branch and every crossing of two PK solutions of one problem.
+// `bound`: the relative difference allowed; the state-matrix iteration stops when k changes by
+// less than the tolerance, so its root lies within about that of the fixed point the
+// continuation converges to (1e-12 in p).
+void expect_same_pk(const aeroelastic::FlutterResult& a, const aeroelastic::FlutterResult& b, const char* what,
+                    double bound) {
+  ASSERT_EQ(a.branches.size(), b.branches.size()) << what;
+  double worst = 0.0;
+  for (std::size_t r = 0; r < a.branches.size(); ++r) {
+    ASSERT_EQ(a.branches[r].points.size(), b.branches[r].points.size()) << what;
+    for (std::size_t i = 0; i < a.branches[r].points.size(); ++i) {
+      const auto &pa = a.branches[r].points[i], &pb = b.branches[r].points[i];
+      EXPECT_EQ(pa.converged, pb.converged) << what << ", branch " << r + 1 << ", point " << i;
+      EXPECT_EQ(pa.real_root, pb.real_root) << what << ", branch " << r + 1 << ", point " << i;
+      worst = std::max(worst, std::abs(pa.p - pb.p) / std::max(std::abs(pb.p), 1e-12));
+    }
+  }
+  ASSERT_EQ(a.crossings.size(), b.crossings.size()) << what;
+  double worst_v = 0.0;
+  for (std::size_t c = 0; c < a.crossings.size(); ++c) {
+    EXPECT_EQ(a.crossings[c].kind, b.crossings[c].kind) << what;
+    EXPECT_EQ(a.crossings[c].branch, b.crossings[c].branch) << what;
+    worst_v = std::max(worst_v, std::abs(a.crossings[c].velocity - b.crossings[c].velocity) / b.crossings[c].velocity);
+  }
+  std::printf("%s: max |p_cont - p_state| / |p| = %.3e over the branches, crossings %zu, max rel. velocity change %.3e\n",
+              what, worst, a.crossings.size(), worst_v);
+  EXPECT_LT(worst, bound) << what;
+  EXPECT_LT(worst_v, bound) << what;
+}
+}  // namespace
+
+// FlutterOptions::pk_continuation (Newton on the quadratic eigenproblem) against the
+// state-matrix iteration: the same roots on the typical sections above, the restabilising band,
+// the free plunge mode and the two crossing branches.
+TEST(Flutter, PkContinuationGivesTheStateMatrixRoots) {
+  auto both = [](const aeroelastic::ModalStructure& s, const aeroelastic::GafTable& gaf,
+                 aeroelastic::FlutterOptions o, const char* what) {
+    for (double tol : {1e-7, 1e-11}) {
+      o.tolerance = tol;
+      o.pk_continuation = true;
+      const auto cont = aeroelastic::solve_flutter(s, gaf, o);
+      o.pk_continuation = false;
+      const auto state = aeroelastic::solve_flutter(s, gaf, o);
+      std::printf("tolerance %.0e, ", tol);
+      expect_same_pk(cont, state, what, tol == 1e-7 ? 1e-6 : 1e-9);
+    }
+  };
+  {
+    TypicalSection ts;
+    both(ts.structure(), ts.table(linspace(0.0, 3.0, 301)), pk_options(linspace(0.05, 3.0, 300), ts.rho),
+         "typical section");
+  }
+  {
+    TypicalSection ts;
+    ts.sigma = 0.6;
+    ts.x_alpha = 0.3;
+    ts.a = -0.6;
+    ts.mu = 2.0;
+    ts.r2 = 0.25;
+    both(ts.structure(), ts.table(linspace(0.0, 4.0, 801)), pk_options(linspace(0.05, 8.0, 800), ts.rho),
+         "restabilising band");
+  }
+  {
+    TypicalSection ts;
+    ts.sigma = 0.0;
+    both(ts.structure(), ts.table(linspace(0.0, 3.0, 301)), pk_options(linspace(0.05, 3.0, 120), ts.rho),
+         "free plunge");
+  }
+  {
+    const CrossedModes cm;
+    both(cm.structure(), cm.table(), pk_options(linspace(0.2, 1.6, 57), cm.rho), "crossed modes");
+  }
+}
