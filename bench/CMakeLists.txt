@@ -16,7 +16,7 @@ add_executable(bench_vlm bench_vlm.cpp)
 target_link_libraries(bench_vlm PRIVATE brace::aero benchmark::benchmark brace_warnings)
 
 add_executable(bench_dlm bench_dlm.cpp)
-target_link_libraries(bench_dlm PRIVATE brace::aero benchmark::benchmark brace_warnings)
+target_link_libraries(bench_dlm PRIVATE brace::aero OpenMP::OpenMP_CXX benchmark::benchmark brace_warnings)
 
 if(TARGET brace_aeroelastic)
   add_executable(bench_flutter bench_flutter.cpp)

@@ -7,7 +7,9 @@
 // kernel_evals_per_pair: kernel evaluations per (receiver, sending panel) pair and frequency,
 // images included.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
+#include <Eigen/Dense>
 #include <vector>
 
 #include "brace/aero/doublet_lattice.hpp"
@@ -15,12 +17,13 @@
 #include "brace/aero/kernel.hpp"
 #include "brace/aero/seed_doublet_lattice.hpp"
 #include "brace/aero/vortex_lattice.hpp"
+#include "brace/core/dense_lu.hpp"
 
 using namespace brace;
 
 namespace {
-// A swept, tapered wing (AR about 8) as a symmetric half model, 10 x 100 = 1,000 panels.
-geometry::Mesh wing_1000() {
+// A swept, tapered wing (AR about 8) as a symmetric half model, nc x ns panels.
+geometry::Mesh wing(int nc, int ns) {
   geometry::LiftingSurface w;
   w.name = "wing";
   geometry::Section root, tip;
@@ -28,10 +31,11 @@ geometry::Mesh wing_1000() {
   tip.leading_edge = {2.0, 8.0, 0.5};
   tip.chord = 0.8;
   w.sections = {root, tip};
-  w.chordwise = {geometry::Spacing::Kind::kUniform, 10, {}};
-  w.spanwise = {{geometry::Spacing::Kind::kCosine, 100, {}}};
+  w.chordwise = {geometry::Spacing::Kind::kUniform, nc, {}};
+  w.spanwise = {{geometry::Spacing::Kind::kCosine, ns, {}}};
   return geometry::build_mesh({w}, geometry::Symmetry::kSymmetric);
 }
+geometry::Mesh wing_1000() { return wing(10, 100); }
 
 const std::vector<double> kTen{0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0};
 
@@ -64,6 +68,60 @@ void BM_DlmSet1000(benchmark::State& state) {
   state.counters["kernel_evals_per_s"] = benchmark::Counter(2.0 * n * n * samples * static_cast<double>(kTen.size()),
                                                             benchmark::Counter::kIsIterationInvariantRate);
   state.counters["kernel_evals_per_pair"] = 2.0 * samples;  // at omega; the steady samples once per pair
+}
+
+// Scaling in N and threads: the quartic SIMD set of N = 1,000 (10 x 100), 2,000 (20 x 100) and
+// 4,000 (20 x 200) panels at the ten k, on range(1) threads.
+void BM_DlmScaling(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const geometry::Mesh mesh = n == 1000 ? wing(10, 100) : n == 2000 ? wing(20, 100) : wing(20, 200);
+  aero::DlmOptions o;
+  o.mach = 0.8;
+  o.reference_semichord = 0.7;
+  o.approximation = aero::DlmOptions::Approximation::kQuartic;
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    const auto set = aero::doublet_lattice_aic_set(mesh, kTen, o);
+    benchmark::DoNotOptimize(set.front().data());
+  }
+  omp_set_num_threads(threads_before);
+  const double np = mesh.n_panel();
+  state.counters["panels"] = np;
+  state.counters["threads"] = static_cast<double>(state.range(1));
+  state.counters["kernel_evals"] = 2.0 * np * np * 5.0 * static_cast<double>(kTen.size());
+}
+
+// The solve of Q(k): one LU (zgetrf) and its condition estimate (zgecon) per k, then the
+// pressures of 10 right-hand sides (zgetrs), for the ten 1,000 x 1,000 matrices.
+void BM_DlmSolve1000(benchmark::State& state) {
+  const geometry::Mesh mesh = wing_1000();
+  aero::DlmOptions o;
+  o.mach = 0.8;
+  o.reference_semichord = 0.7;
+  const auto set = aero::doublet_lattice_aic_set(mesh, kTen, o);
+  const Eigen::MatrixXcd W = Eigen::MatrixXcd::Random(mesh.n_panel(), 10);
+  for (auto _ : state) {
+    for (const auto& D : set) {
+      const auto f = factorise(D);
+      const Eigen::MatrixXcd cp = f.lu.solve(W);
+      benchmark::DoNotOptimize(cp.data());
+    }
+  }
+  const double n = mesh.n_panel();
+  state.counters["lu_flops"] = static_cast<double>(kTen.size()) * 8.0 / 3.0 * n * n * n;  // complex LU, real flops
+}
+
+// The machine's floating-point peak as BLAS reaches it: a 2,000 x 2,000 dgemm (2 n^3 flops) on
+// the threads OpenBLAS uses.
+void BM_Dgemm2000(benchmark::State& state) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Random(2000, 2000), B = Eigen::MatrixXd::Random(2000, 2000);
+  Eigen::MatrixXd C(2000, 2000);
+  for (auto _ : state) {
+    C.noalias() = A * B;
+    benchmark::DoNotOptimize(C.data());
+  }
+  state.counters["flops"] = 2.0 * 2000.0 * 2000.0 * 2000.0;
 }
 
 // The seed's methods on the same mesh, Mach number and frequencies: range(0) = 0 seed DLM,
@@ -129,4 +187,16 @@ BENCHMARK(BM_Kernel)
     ->Args({static_cast<int>(aero::KernelIntegrals::kSeries), 1})
     ->Args({static_cast<int>(aero::KernelIntegrals::kQuadrature), 0})
     ->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_DlmScaling)
+    ->Args({1000, 1})
+    ->Args({1000, 2})
+    ->Args({2000, 1})
+    ->Args({2000, 2})
+    ->Args({4000, 1})
+    ->Args({4000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_DlmSolve1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Dgemm2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
