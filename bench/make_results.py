@@ -351,31 +351,80 @@ def main():
 
     # ---------------------------------------------------------------- unsteady aerodynamics
     dl, _ = load(os.path.join(build, "bench-dlm.json"))
+    dl_scaling, _ = load(os.path.join(build, "bench-dlm-scaling.json"))
+    dl.update(dl_scaling)
     if dl:
         w("## 6. Doublet-lattice AIC sets: N = 1,000 panels at 10 reduced frequencies\n")
         w("Half model of a swept tapered wing (10 x 100 boxes), M 0.8, k = 0.05 .. 3, one call computing all ten "
-          "complex matrices. Baseline in the same run: the steady vortex-lattice fill of the same mesh "
+          "complex matrices, on 2 threads. Baseline in the same run: the steady vortex-lattice fill of the same mesh "
           "(doublet_lattice_aic at k = 0, N^2 horseshoes with images). The unsteady increment costs 3 (quadratic) "
           "or 5 (quartic) kernel evaluations per sending line and frequency (two lines per pair with the mirror "
-          "image); the pair geometry, the steady kernel at the sample points and the closed-form line integrals "
-          "are computed once per pair and reused at every k.\n")
+          "image). *scalar*: one pair at a time (DlmOptions::simd = false); *SIMD*: per receiving row the samples "
+          "of every sending line prepared once, then per k one pass of the kernel over them in SIMD lanes "
+          "(Highway, run-time dispatch; this machine: AVX-512, 8 lanes) and the fit and closed-form line integral "
+          "folded into fixed real weights of the samples (aero/detail/kernel_batch.hpp).\n")
         base = t(dl, "BM_VlmFill1000")
         labels = {"BM_VlmFill1000": "vortex-lattice fill (k = 0), the baseline",
-                  "BM_DlmSet1000/2": "classic DLM, quadratic (Albano-Rodden)",
-                  "BM_DlmSet1000/4": "classic DLM, quartic (Rodden-Taylor-McIntosh)",
+                  "BM_DlmSet1000/2/0": "classic DLM, quadratic (Albano-Rodden), scalar",
+                  "BM_DlmSet1000/2/1": "classic DLM, quadratic, SIMD",
+                  "BM_DlmSet1000/4/0": "classic DLM, quartic (Rodden-Taylor-McIntosh), scalar",
+                  "BM_DlmSet1000/4/1": "classic DLM, quartic, SIMD",
                   "BM_SeedSet1000/0": "seed DLM (Gauss points by Table 4.1)",
                   "BM_SeedSet1000/1": "seed DHM (Table 4.3)",
                   "BM_SeedSet1000/2": "seed DPM"}
         w("| method | time (wall) | **x VLM fill** | kernel evaluations | rate |")
         w("|---|---|---|---|---|")
         for name, r in sorted(dl.items(), key=lambda kv: kv[0] != "BM_VlmFill1000"):
-            if name.startswith("BM_Kernel") or "t" not in r:
+            if not (name in labels) or "t" not in r:
                 continue
             ev = r.get("kernel_evals")
             rate = None if not ev else ev / r["t"]
             w(f"| {labels.get(name, name)} | {fmt_t(r['t'])}{cv_note(r)} | **{fmt_r(ratio(r['t'], base))}** | "
               f"{'-' if not ev else f'{ev:,.0f}'} | {'-' if rate is None else f'{rate / 1e6:.3g} M/s'} |")
         w("")
+        q0, q1 = t(dl, "BM_DlmSet1000/4/0"), t(dl, "BM_DlmSet1000/4/1")
+        if q0 and q1:
+            w(f"SIMD against scalar in the same run: quartic **{q0 / q1:.2f} x** faster"
+              + (f", quadratic **{t(dl, 'BM_DlmSet1000/2/0') / t(dl, 'BM_DlmSet1000/2/1'):.2f} x**"
+                 if t(dl, 'BM_DlmSet1000/2/0') and t(dl, 'BM_DlmSet1000/2/1') else "") + ".\n")
+        sc = {n: r for n, r in dl.items() if n.startswith("BM_DlmScaling") and "t" in r}
+        if sc:
+            w("### Scaling in N and threads (quartic, SIMD, the ten k)\n")
+            w("| panels | 1 thread | 2 threads | **2-thread speed-up** | **time / N^2 x 1e6 (2 threads)** | "
+              "kernel evaluations per s (2 threads) |")
+            w("|---|---|---|---|---|---|")
+            for npan in (1000, 2000, 4000):
+                t1, t2 = t(dl, f"BM_DlmScaling/{npan}/1"), t(dl, f"BM_DlmScaling/{npan}/2")
+                ev = c(dl, f"BM_DlmScaling/{npan}/2", "kernel_evals")
+                if not (t1 and t2):
+                    continue
+                w(f"| {npan:,} | {fmt_t(t1)} | {fmt_t(t2)} | **{t1 / t2:.2f}** | **{t2 / npan ** 2 * 1e6:.3g} s** | "
+                  f"{'-' if not ev else f'{ev / t2 / 1e6:.0f} M'} |")
+            w("")
+        sv, gm = t(dl, "BM_DlmSolve1000"), t(dl, "BM_Dgemm2000")
+        if sv:
+            lf = c(dl, "BM_DlmSolve1000", "lu_flops")
+            peak = None if not gm else 2.0 * 2000 ** 3 / gm
+            w("### The solve and the floor\n")
+            w(f"- **Solve**, ten 1,000 x 1,000 complex matrices: LU (zgetrf, (8/3) N^3 = {lf / 10:.3g} real flops "
+              f"each), LAPACK's condition estimate (zgecon, O(N^2)) and 10 right-hand sides (zgetrs): "
+              f"**{fmt_t(sv)}** for the ten, {lf / sv / 1e9:.1f} GFLOP/s in the LUs"
+              + (f", {lf / sv / peak * 100:.0f} % of the peak below" if peak else "") + ".")
+            if peak:
+                w(f"- **Peak**: a 2,000 x 2,000 dgemm (2 n^3 flops) on OpenBLAS's threads: {fmt_t(gm)}, "
+                  f"**{peak / 1e9:.1f} GFLOP/s** (2 cores: {peak / 2e9:.1f} per core).")
+            ks = t(dl, "BM_DlmScaling/1000/2")
+            if ks and peak:
+                fl_eval = 300.0
+                ev = c(dl, "BM_DlmScaling/1000/2", "kernel_evals")
+                w(f"- **Kernel evaluation** (Desmarais, per sample and k, in the SIMD lanes): 12 divisions, ~190 "
+                  "multiply-adds of the fit's sums and the assembly, one exp and two sines and cosines (Highway's "
+                  f"polynomials, ~25 flops each): ~{fl_eval:.0f} flops. The 1,000-panel quartic set does "
+                  f"{ev:,.0f} of them in {fmt_t(ks)} including the set-up of every pair (line frames, closed-form "
+                  f"integrals, the horseshoes of the steady part): {ev * fl_eval / ks / 1e9:.1f} GFLOP/s, "
+                  f"{ev * fl_eval / ks / peak * 100:.0f} % of the dgemm peak (divisions and the transcendental "
+                  "functions do not run at the FMA rate).")
+            w("")
         kern = {n: r for n, r in dl.items() if n.startswith("BM_Kernel") and "t" in r}
         if kern:
             names = {"0": "quadrature (Boost-free adaptive GL, the oracle)", "1": "Laschka", "2": "Desmarais",
@@ -398,18 +447,27 @@ def main():
           "velocities, every root iterated to |dk| < 1e-7 (each iteration one 20 x 20 real eigensolve); K and KE: "
           "200 reduced frequencies (one 10 x 10 complex eigensolve each); p-method: 200 velocities, one 60 x 60 "
           "real eigensolve each (4 aerodynamic lags) after one least-squares Roger fit. Baseline: the K method.\n")
-        names = {"0": "K", "1": "KE", "2": "PK", "3": "p (Roger RFA)"}
-        kb = t(fl, "BM_Flutter/0")
+        names = {"0/0": "K", "1/0": "KE", "2/0": "PK, state-matrix iteration (pk_continuation = false)",
+                 "2/1": "PK, continuation (Newton on the quadratic eigenproblem, the default)",
+                 "3/0": "p (Roger RFA)"}
+        kb = t(fl, "BM_Flutter/0/0")
         w("| method | time (wall) | **x K** | PK iterations |")
         w("|---|---|---|---|")
         for name, r in sorted(fl.items()):
             if "t" not in r or name.startswith("BM_Chain"):
                 continue
-            code = name.split("/")[1] if "/" in name else name
+            code = "/".join(name.split("/")[1:3]) if "/" in name else name
             it = r.get("pk_iterations")
             w(f"| {names.get(code, name)} | {fmt_t(r['t'])}{cv_note(r)} | **{fmt_r(ratio(r['t'], kb))}** | "
               f"{'-' if not it else f'{it:,.0f}'} |")
         w("")
+        p0, p1 = t(fl, "BM_Flutter/2/0"), t(fl, "BM_Flutter/2/1")
+        if p0 and p1:
+            w(f"The continuation is **{p0 / p1:.1f} x** faster than the state-matrix iteration: an iteration is one "
+              "10 x 10 complex LU instead of a 20 x 20 real eigensolve with vectors (~25 (2n)^3 = 2e5 flops, "
+              "LAPACK dgees), at the price of more (cheaper) iterations; the state-matrix iteration remains at the "
+              "first velocity and wherever a branch's identity is in doubt. Same roots: "
+              "`ctest -R PkContinuationGivesTheStateMatrixRoots` (1e-11 at a tolerance of 1e-11).\n")
         ch0, ch1 = t(fl, "BM_Chain/0"), t(fl, "BM_Chain/1")
         if ch0 and ch1:
             w("The whole chain on a 60-node cantilever beam and 400 boxes (10 modes by Spectra, beam spline, DLM "

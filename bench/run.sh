@@ -57,9 +57,11 @@ echo "run.sh: modes benchmarks" >&2
 echo "run.sh: vortex-lattice benchmarks" >&2
 "$build/bench/bench_vlm" --benchmark_min_time=0.1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_format=json > "$build/bench-vlm.json"
-echo "run.sh: doublet-lattice benchmarks (about a minute)" >&2
+echo "run.sh: doublet-lattice benchmarks (about two minutes)" >&2
 "$build/bench/bench_dlm" --benchmark_min_time=0.1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-  --benchmark_format=json > "$build/bench-dlm.json"
+  --benchmark_filter='-BM_DlmScaling' --benchmark_format=json > "$build/bench-dlm.json"
+echo "run.sh: doublet-lattice scaling to 4,000 panels, 1 and 2 threads (one run each, about two minutes)" >&2
+"$build/bench/bench_dlm" --benchmark_filter='BM_DlmScaling' --benchmark_format=json > "$build/bench-dlm-scaling.json"
 echo "run.sh: flutter benchmarks" >&2
 "$build/bench/bench_flutter" --benchmark_min_time=0.2 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_format=json > "$build/bench-flutter.json"

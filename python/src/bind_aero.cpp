@@ -327,6 +327,7 @@ void bind_aero(py::module_& m) {
                {aero::KernelIntegrals::kQuadrature, "quadrature"}})
       .choice("approximation", &DlmOptions::approximation,
               {{DlmOptions::Approximation::kQuadratic, "quadratic"}, {DlmOptions::Approximation::kQuartic, "quartic"}})
+      .rw("simd", &DlmOptions::simd, "the kernel in SIMD lanes (True) or one pair at a time (False, the check)")
       .done()
       .def("validate", &DlmOptions::validate);
   m.def(

@@ -180,6 +180,8 @@ void bind_aeroelastic(py::module_& m) {
       .rw("reduced_frequencies", &FlutterOptions::reduced_frequencies, "k, ke: k of the sweep; empty = the table's")
       .rw("max_iterations", &FlutterOptions::max_iterations, "pk: per root and velocity")
       .rw("tolerance", &FlutterOptions::tolerance, "pk: on k")
+      .rw("pk_continuation", &FlutterOptions::pk_continuation,
+          "pk: continue branches by Newton on the quadratic eigenproblem (True) or always the state matrix")
       .rw("rational_lags", &FlutterOptions::rational_lags, "p: lag roots beta_j; empty = 4 spread over the table")
       .rw("n_track_modes", &FlutterOptions::n_track_modes, "branches followed (lowest); -1 = all")
       .rw("reference_density", &FlutterOptions::reference_density, "rho0 of the EAS [kg/m^3]")
