@@ -23,6 +23,7 @@ outputs:
   - with_pkg.f1
   - without_pkg.f1
 options:
+  mode_counts: []          # the fast fidelity: no mode-count check (as tests/unit/study/small_settings.hpp)
   mach: 0.5
   velocities: {linspace: [60 m/s, 420 m/s, 37]}
   reduced_frequencies: [0.0, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0]

@@ -12,6 +12,7 @@
 #include "aero/detail/line_integrals.hpp"
 #include "brace/aero/vortex.hpp"
 #include "brace/core/error.hpp"
+#include "brace/core/memory.hpp"
 
 namespace brace::aero {
 
@@ -270,7 +271,10 @@ std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector
   const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(static_cast<std::size_t>(n_k));
-  for (int f = 0; f < n_k; ++f) out.emplace_back(m, n);
+  for (int f = 0; f < n_k; ++f) {
+    out.emplace_back(m, n);
+    advise_huge_pages(out.back().data(), static_cast<std::size_t>(out.back().size()) * sizeof(cd));
+  }
   bool unsteady = false;
   for (const Frequency& k : ks) unsteady = unsteady || k != Frequency(0.0);
   std::string error;
@@ -360,7 +364,10 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
   const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(static_cast<std::size_t>(n_k));
-  for (int f = 0; f < n_k; ++f) out.emplace_back(m, n);
+  for (int f = 0; f < n_k; ++f) {
+    out.emplace_back(m, n);
+    advise_huge_pages(out.back().data(), static_cast<std::size_t>(out.back().size()) * sizeof(cd));
+  }
   // the sending lines' frames, once per panel (its own line and its image)
   std::vector<std::array<LineFrame, 2>> frames(static_cast<std::size_t>(n));
   {
@@ -386,7 +393,7 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
     std::vector<double> p1r, p1i;  // the weighted samples, real and imaginary parts
     // Rows in tiles of kTile: a tile's entries of each column are contiguous in the column-major
     // output, so it is written column by column instead of one strided entry per row.
-    constexpr int kTile = 16;
+    constexpr int kTile = 16, kBlock = 256;
     std::vector<cd> tile(static_cast<std::size_t>(n_k) * kTile * static_cast<std::size_t>(n));
 #pragma omp for schedule(dynamic, 1)
     for (int row0 = 0; row0 < m; row0 += kTile) {
@@ -395,11 +402,14 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
       const int row = row0 + t;
       const geometry::Panel& pr = mesh.panels[rows[row]];
       const double gr = receiver_dihedral(pr), cgr = std::cos(gr), sgr = std::sin(gr);
+      // the sending panels in blocks of kBlock, so that a block's samples (~350 kB) stay in cache
+      for (int j0 = 0; j0 < n; j0 += kBlock) {
+      const int j1 = std::min(n, j0 + kBlock);
       lines.clear();
       geos.clear();
       pending.clear();
       samples.clear();
-      for (int j = 0; j < n; ++j) {
+      for (int j = j0; j < j1; ++j) {
         SendingPanel sp;
         d0[j] = 0.0;
         if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
@@ -432,7 +442,7 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
       p1r.resize(n_s);
       p1i.resize(n_s);
       for (int f = 0; f < n_k; ++f) {
-        std::copy(d0.begin(), d0.end(), acc.begin());
+        std::copy(d0.begin() + j0, d0.begin() + j1, acc.begin() + j0);
         if (ks[f] != 0.0) {
           samples.evaluate_weighted(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data());
           for (const RowLine& rl : lines) {
@@ -445,7 +455,8 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
           }
         }
         cd* dst = tile.data() + static_cast<std::size_t>(f) * kTile * n;
-        for (int j = 0; j < n; ++j) dst[static_cast<std::size_t>(j) * kTile + t] = acc[j];
+        for (int j = j0; j < j1; ++j) dst[static_cast<std::size_t>(j) * kTile + t] = acc[j];
+      }
       }
      }
      for (int f = 0; f < n_k; ++f) {

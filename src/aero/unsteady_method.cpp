@@ -193,7 +193,36 @@ struct AicCache::Entry {
   std::vector<double> key;
   std::mutex computing;
   std::shared_ptr<const AicSet> value;
+  std::size_t bytes = 0;
+  long last_use = 0;
 };
+
+namespace {
+std::size_t set_bytes(const AicCache::AicSet& s) {
+  std::size_t b = 0;
+  for (const auto& m : s) b += static_cast<std::size_t>(m.size()) * sizeof(std::complex<double>);
+  return b;
+}
+}  // namespace
+
+void AicCache::evict_locked(const std::shared_ptr<Entry>& keep) {
+  while (bytes_ > max_bytes_) {
+    std::uint64_t victim_hash = 0;
+    std::shared_ptr<Entry> victim;
+    for (const auto& [h, bucket] : entries_)
+      for (const auto& e : bucket)
+        if (e != keep && e->value && (!victim || e->last_use < victim->last_use)) {
+          victim = e;
+          victim_hash = h;
+        }
+    if (!victim) return;
+    auto& bucket = entries_[victim_hash];
+    bucket.erase(std::remove(bucket.begin(), bucket.end(), victim), bucket.end());
+    if (bucket.empty()) entries_.erase(victim_hash);
+    bytes_ -= victim->bytes;
+    ++evictions_;
+  }
+}
 
 std::shared_ptr<const AicCache::AicSet> AicCache::get(const geometry::Mesh& mesh, const std::vector<double>& ks,
                                                       const UnsteadyAeroOptions& options) {
@@ -211,10 +240,12 @@ std::shared_ptr<const AicCache::AicSet> AicCache::get(const geometry::Mesh& mesh
       }
     if (entry) {
       ++hits_;
+      entry->last_use = ++tick_;
     } else {
       ++misses_;
       entry = std::make_shared<Entry>();
       entry->key = std::move(key);
+      entry->last_use = ++tick_;
       own = std::unique_lock<std::mutex>(entry->computing);  // taken before the entry is visible
       bucket.push_back(entry);
     }
@@ -222,6 +253,10 @@ std::shared_ptr<const AicCache::AicSet> AicCache::get(const geometry::Mesh& mesh
   if (own.owns_lock()) {
     try {
       entry->value = std::make_shared<const AicSet>(unsteady_aic_set(mesh, ks, options));
+      entry->bytes = set_bytes(*entry->value);
+      const std::lock_guard<std::mutex> lock(mutex_);
+      bytes_ += entry->bytes;
+      evict_locked(entry);
     } catch (...) {
       own.unlock();
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -244,6 +279,24 @@ long AicCache::misses() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return misses_;
 }
+std::size_t AicCache::bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return bytes_;
+}
+long AicCache::evictions() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return evictions_;
+}
+void AicCache::set_max_bytes(std::size_t max_bytes) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  max_bytes_ = max_bytes;
+  evict_locked(nullptr);
+}
+std::size_t AicCache::max_bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return max_bytes_;
+}
+
 std::size_t AicCache::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::size_t n = 0;
@@ -253,7 +306,8 @@ std::size_t AicCache::size() const {
 void AicCache::clear() {
   const std::lock_guard<std::mutex> lock(mutex_);
   entries_.clear();
-  hits_ = misses_ = 0;
+  hits_ = misses_ = evictions_ = 0;
+  bytes_ = 0;
 }
 
 }  // namespace brace::aero

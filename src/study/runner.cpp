@@ -215,6 +215,8 @@ StudyResult run_study(const Study& study, const RunnerOptions& options) {
   r.aic_hits = share ? cache->hits() - hits0 : own_hits;
   r.aic_misses = share ? cache->misses() - misses0 : own_misses;
   r.aic_sets = share ? cache->size() : 0;  // without sharing each point's cache is gone
+  r.aic_bytes = share ? cache->bytes() : 0;
+  r.aic_evictions = share ? cache->evictions() : 0;
   r.seconds = seconds_since(t_start);
   r.point_seconds = point_seconds;
   return r;
@@ -228,8 +230,9 @@ std::string StudyResult::report() const {
      << (complete ? "" : " -- INCOMPLETE, rerun with --restart") << "\n";
   os << "  " << threads << " thread(s) x " << ranks << " rank(s); " << seconds << " s wall";
   if (n_computed > 0) os << ", " << point_seconds / n_computed << " s per point";
-  os << "\n  reuse: AIC sets " << aic_hits << " reused, " << aic_misses << " computed (" << aic_sets
-     << " held); points from the journal " << n_resumed << "\n";
+  os << "\n  reuse: AIC sets " << aic_hits << " reused, " << aic_misses << " computed (" << aic_sets << " held, "
+     << static_cast<double>(aic_bytes) / (1024.0 * 1024.0) << " MiB; " << aic_evictions
+     << " dropped to stay within the cache's limit); points from the journal " << n_resumed << "\n";
   if (reference_speed) os << "  V_ref = " << *reference_speed << " m/s\n";
   return os.str();
 }

@@ -111,13 +111,24 @@ class AicCache {
   [[nodiscard]] long hits() const;
   [[nodiscard]] long misses() const;
   [[nodiscard]] std::size_t size() const;  ///< sets held
+  [[nodiscard]] std::size_t bytes() const;  ///< memory of the matrices held [bytes]
+  [[nodiscard]] long evictions() const;     ///< sets dropped to keep within the limit
+  /// The memory the cache may hold [bytes] (default 64 MiB: four sets of 256 boxes at 16 k, what
+  /// a point of a study reuses; the example junction sweep then peaks at 173 MB instead of 862 MB
+  /// with unchanged reuse, 55 of 109 sets): after each new set, the least
+  /// recently used sets are dropped until the matrices held fit (a set in use by a caller stays
+  /// alive with its caller; the newest set is always kept).
+  void set_max_bytes(std::size_t max_bytes);
+  [[nodiscard]] std::size_t max_bytes() const;
   void clear();
 
  private:
   struct Entry;
+  void evict_locked(const std::shared_ptr<Entry>& keep);
   mutable std::mutex mutex_;
   std::map<std::uint64_t, std::vector<std::shared_ptr<Entry>>> entries_;  // by hash; exact key inside
-  long hits_ = 0, misses_ = 0;
+  long hits_ = 0, misses_ = 0, evictions_ = 0, tick_ = 0;
+  std::size_t bytes_ = 0, max_bytes_ = std::size_t{64} << 20;
 };
 
 }  // namespace brace::aero

@@ -70,6 +70,8 @@ struct StudyResult {
   int ranks = 1;
   long aic_hits = 0, aic_misses = 0;         ///< of the shared cache over the points computed in this run
   std::size_t aic_sets = 0;                  ///< sets held by the cache at the end
+  std::size_t aic_bytes = 0;                 ///< their memory [bytes] (aero::AicCache::set_max_bytes bounds it)
+  long aic_evictions = 0;                    ///< sets the cache dropped to stay within its limit
   double seconds = 0.0;                      ///< wall time of this run
   double point_seconds = 0.0;                ///< sum of the computed points' wall times
   [[nodiscard]] std::string report() const;  ///< a few lines: counts, reuse, time per point

@@ -3,6 +3,8 @@
 // and the cache returns the very matrices a fresh computation would.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <set>
 #include <string>
 
@@ -126,4 +128,46 @@ TEST(UnsteadyMethod, AicCacheReturnsTheSameMatricesAsAFreshComputation) {
   EXPECT_EQ(cache.size(), 4u);
   cache.clear();
   EXPECT_EQ(cache.size(), 0u);
+}
+
+// The memory limit: least recently used sets go first, the newest is kept, a set a caller holds
+// stays valid after its eviction, and a revisited evicted key is computed again (same numbers).
+TEST(UnsteadyMethod, AicCacheKeepsWithinItsMemoryLimit) {
+  const geometry::Mesh mesh = wing();
+  aero::UnsteadyAeroOptions o;
+  o.mach = 0.8;
+  o.reference_semichord = 2.0;
+  const std::vector<double> ks{0.1, 0.5};
+  const std::size_t one = ks.size() * static_cast<std::size_t>(mesh.n_panel()) * mesh.n_panel() * 16;
+  aero::AicCache cache;
+  cache.set_max_bytes(2 * one);  // room for two sets
+  const auto a = cache.get(mesh, ks, o);
+  o.mach = 0.81;
+  (void)cache.get(mesh, ks, o);
+  o.mach = 0.8;
+  (void)cache.get(mesh, ks, o);  // a hit: M 0.8 is now the most recently used
+  o.mach = 0.82;
+  (void)cache.get(mesh, ks, o);  // a third set: M 0.81 (least recently used) goes
+  std::printf("held %zu sets, %zu bytes (limit %zu), %ld evicted, %ld hits, %ld misses\n", cache.size(), cache.bytes(),
+              cache.max_bytes(), cache.evictions(), cache.hits(), cache.misses());
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_LE(cache.bytes(), 2 * one);
+  EXPECT_EQ(cache.evictions(), 1);
+  o.mach = 0.8;
+  (void)cache.get(mesh, ks, o);
+  EXPECT_EQ(cache.hits(), 2) << "M 0.8 was kept";
+  o.mach = 0.81;
+  const auto again = cache.get(mesh, ks, o);
+  EXPECT_EQ(cache.misses(), 4) << "M 0.81 was evicted and is computed again";
+  EXPECT_EQ(max_diff((*again)[1], aero::unsteady_aic_set(mesh, ks, o)[1]), 0.0);
+  EXPECT_EQ(max_diff((*a)[0], aero::unsteady_aic_set(mesh, ks, [&] {
+                               auto p = o;
+                               p.mach = 0.8;
+                               return p;
+                             }())[0]),
+            0.0)
+      << "a set held by its caller stays valid";
+  cache.set_max_bytes(0);  // only the newest... none is new now: everything not held goes
+  EXPECT_EQ(cache.size(), 0u);
+  EXPECT_EQ(cache.bytes(), 0u);
 }
