@@ -1,12 +1,24 @@
 // brace: aeroelastic analysis of strut-braced and conventional wings (command-line tool).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "brace/core/error.hpp"
 #include "brace/core/version.hpp"
 #include "cli_common.hpp"
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // glibc maps each allocation above its dynamic threshold (128 kB to 32 MB) afresh and unmaps it
+  // when freed, so every new influence matrix or temporary of that size pays its page faults again
+  // (about 2 us per 4 kB page on this VM). Blocks below 256 MiB stay in the heap, and up to 1 GiB
+  // of freed memory is kept for reuse: brace run's trim 0.51 -> 0.20 s (4.6 s wall instead of
+  // 5.1), the example junction sweep's peak resident memory 173 -> 170 MB.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   using namespace brace::cli;
   set_arguments(argc, argv);
   CLI::App app{"brace: aeroelastic analysis of strut-braced and conventional wings\n"
