@@ -128,7 +128,7 @@ PairGeometry pair_geometry(const Vector3d& P, double cgr, double sgr, const Line
   const Vector3d rel = P - F.S;
   const double yb = rel.dot(s), zb = rel.z() * s.y() - rel.y() * s.z();  // t = s rotated +90 deg in y-z
   const double e = F.e;
-  g.T1 = cgr * F.cgs + sgr * F.sgs;        // cos(gr - gs)
+  g.T1 = cgr * F.cgs + sgr * F.sgs;                 // cos(gr - gs)
   const double sin_sr = F.sgs * cgr - F.cgs * sgr;  // sin(gs - gr)
   g.yb = yb;
   g.e = e;
@@ -239,11 +239,12 @@ bool sending_panel(const geometry::Mesh& mesh, const geometry::Panel& pr, const 
 }
 
 std::string on_line_error(int receiver, int sender) {
-  return "doublet lattice: the control point of panel " + std::to_string(receiver) + " lies on the doublet line of panel " +
-         std::to_string(sender) + " (or its image)";
+  return "doublet lattice: the control point of panel " + std::to_string(receiver) +
+         " lies on the doublet line of panel " + std::to_string(sender) + " (or its image)";
 }
 
-std::vector<int> receiver_rows(const geometry::Mesh& mesh, const DlmOptions& options, const std::vector<int>& receivers) {
+std::vector<int> receiver_rows(const geometry::Mesh& mesh, const DlmOptions& options,
+                               const std::vector<int>& receivers) {
   options.validate();
   check_doublet_lattice_mesh(mesh);
   const int n = mesh.n_panel();
@@ -255,26 +256,32 @@ std::vector<int> receiver_rows(const geometry::Mesh& mesh, const DlmOptions& opt
   return rows;
 }
 
-double receiver_dihedral(const geometry::Panel& pr) {
-  return -std::atan2(pr.geometric_normal.y(), pr.geometric_normal.z());
-}
-
-// The general fill (any frequency type and kernel method), one pair at a time.
-template <class Frequency>
-std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector<Frequency>& ks, const DlmOptions& options,
-                                   const std::vector<int>& receivers) {
-  const std::vector<int> rows = receiver_rows(mesh, options, receivers);
-  const int n = mesh.n_panel();
-  const int m = static_cast<int>(rows.size());
-  const int n_k = static_cast<int>(ks.size());
-  const double beta = std::sqrt(1.0 - options.mach * options.mach);
-  const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
+// n_k matrices of m x n, uninitialised, with the huge-page hint before their first write.
+std::vector<Eigen::MatrixXcd> allocate_set(int n_k, int m, int n) {
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(static_cast<std::size_t>(n_k));
   for (int f = 0; f < n_k; ++f) {
     out.emplace_back(m, n);
     advise_huge_pages(out.back().data(), static_cast<std::size_t>(out.back().size()) * sizeof(cd));
   }
+  return out;
+}
+
+double receiver_dihedral(const geometry::Panel& pr) {
+  return -std::atan2(pr.geometric_normal.y(), pr.geometric_normal.z());
+}
+
+// The general fill (any frequency type and kernel method), one pair at a time.
+template <class Frequency>
+std::vector<Eigen::MatrixXcd> fill(const geometry::Mesh& mesh, const std::vector<Frequency>& ks,
+                                   const DlmOptions& options, const std::vector<int>& receivers) {
+  const std::vector<int> rows = receiver_rows(mesh, options, receivers);
+  const int n = mesh.n_panel();
+  const int m = static_cast<int>(rows.size());
+  const int n_k = static_cast<int>(ks.size());
+  const double beta = std::sqrt(1.0 - options.mach * options.mach);
+  const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
+  std::vector<Eigen::MatrixXcd> out = allocate_set(n_k, m, n);
   bool unsteady = false;
   for (const Frequency& k : ks) unsteady = unsteady || k != Frequency(0.0);
   std::string error;
@@ -362,12 +369,7 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
   const int n_k = static_cast<int>(ks.size());
   const double beta = std::sqrt(1.0 - options.mach * options.mach);
   const bool quartic = options.approximation == DlmOptions::Approximation::kQuartic;
-  std::vector<Eigen::MatrixXcd> out;
-  out.reserve(static_cast<std::size_t>(n_k));
-  for (int f = 0; f < n_k; ++f) {
-    out.emplace_back(m, n);
-    advise_huge_pages(out.back().data(), static_cast<std::size_t>(out.back().size()) * sizeof(cd));
-  }
+  std::vector<Eigen::MatrixXcd> out = allocate_set(n_k, m, n);
   // the sending lines' frames, once per panel (its own line and its image)
   std::vector<std::array<LineFrame, 2>> frames(static_cast<std::size_t>(n));
   {
@@ -397,73 +399,73 @@ std::vector<Eigen::MatrixXcd> fill_batched(const geometry::Mesh& mesh, const std
     std::vector<cd> tile(static_cast<std::size_t>(n_k) * kTile * static_cast<std::size_t>(n));
 #pragma omp for schedule(dynamic, 1)
     for (int row0 = 0; row0 < m; row0 += kTile) {
-     const int rows_here = std::min(kTile, m - row0);
-     for (int t = 0; t < rows_here; ++t) {
-      const int row = row0 + t;
-      const geometry::Panel& pr = mesh.panels[rows[row]];
-      const double gr = receiver_dihedral(pr), cgr = std::cos(gr), sgr = std::sin(gr);
-      // the sending panels in blocks of kBlock, so that a block's samples (~350 kB) stay in cache
-      for (int j0 = 0; j0 < n; j0 += kBlock) {
-      const int j1 = std::min(n, j0 + kBlock);
-      lines.clear();
-      geos.clear();
-      pending.clear();
-      samples.clear();
-      for (int j = j0; j < j1; ++j) {
-        SendingPanel sp;
-        d0[j] = 0.0;
-        if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
+      const int rows_here = std::min(kTile, m - row0);
+      for (int t = 0; t < rows_here; ++t) {
+        const int row = row0 + t;
+        const geometry::Panel& pr = mesh.panels[rows[row]];
+        const double gr = receiver_dihedral(pr), cgr = std::cos(gr), sgr = std::sin(gr);
+        // the sending panels in blocks of kBlock, so that a block's samples (~350 kB) stay in cache
+        for (int j0 = 0; j0 < n; j0 += kBlock) {
+          const int j1 = std::min(n, j0 + kBlock);
+          lines.clear();
+          geos.clear();
+          pending.clear();
+          samples.clear();
+          for (int j = j0; j < j1; ++j) {
+            SendingPanel sp;
+            d0[j] = 0.0;
+            if (!sending_panel(mesh, pr, mesh.panels[j], beta, sp)) {
 #pragma omp critical(brace_dlm_error)
-          if (error.empty()) error = on_line_error(rows[row], j);
-          continue;
-        }
-        d0[j] = sp.d0;
-        for (int l = 0; l < sp.n_line; ++l) {
-          geos.push_back(pair_geometry(pr.control_point, cgr, sgr, frames[j][l], mesh.panels[j].chord, options.mach,
-                                       options.integrals, false));
-          const PairGeometry& g = geos.back();
-          pending.push_back({j, l, samples.size()});
-          for (int q = 0; q < g.n_sample; ++q) samples.add(g.x0[q], g.y0[q], g.z0[q]);
-        }
-      }
-      samples.prepare(options.mach);
-      for (std::size_t k = 0; k < pending.size(); ++k) {
-        PairGeometry& g = geos[k];
-        const Pending& pd = pending[k];
-        for (int q = 0; q < g.n_sample; ++q) {
-          g.k1_steady[q] = samples.k1s_[pd.first + static_cast<std::size_t>(q)];
-          g.k2_steady[q] = samples.k2s_[pd.first + static_cast<std::size_t>(q)];
-        }
-        lines.push_back(row_line(g, frames[pd.j][pd.l], pd.j, pd.first));
-        for (int q = 0; q < g.n_sample; ++q)
-          samples.set_weights(pd.first + static_cast<std::size_t>(q), lines.back().alpha[q], lines.back().beta[q]);
-      }
-      const std::size_t n_s = samples.size();
-      p1r.resize(n_s);
-      p1i.resize(n_s);
-      for (int f = 0; f < n_k; ++f) {
-        std::copy(d0.begin() + j0, d0.begin() + j1, acc.begin() + j0);
-        if (ks[f] != 0.0) {
-          samples.evaluate_weighted(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data());
-          for (const RowLine& rl : lines) {
-            double re = -rl.steady, im = 0.0;
-            for (int q = 0; q < rl.n_sample; ++q) {
-              re += p1r[rl.first + static_cast<std::size_t>(q)];
-              im += p1i[rl.first + static_cast<std::size_t>(q)];
+              if (error.empty()) error = on_line_error(rows[row], j);
+              continue;
             }
-            acc[rl.j] += cd(re, im);
+            d0[j] = sp.d0;
+            for (int l = 0; l < sp.n_line; ++l) {
+              geos.push_back(pair_geometry(pr.control_point, cgr, sgr, frames[j][l], mesh.panels[j].chord, options.mach,
+                                           options.integrals, false));
+              const PairGeometry& g = geos.back();
+              pending.push_back({j, l, samples.size()});
+              for (int q = 0; q < g.n_sample; ++q) samples.add(g.x0[q], g.y0[q], g.z0[q]);
+            }
+          }
+          samples.prepare(options.mach);
+          for (std::size_t k = 0; k < pending.size(); ++k) {
+            PairGeometry& g = geos[k];
+            const Pending& pd = pending[k];
+            for (int q = 0; q < g.n_sample; ++q) {
+              g.k1_steady[q] = samples.k1s_[pd.first + static_cast<std::size_t>(q)];
+              g.k2_steady[q] = samples.k2s_[pd.first + static_cast<std::size_t>(q)];
+            }
+            lines.push_back(row_line(g, frames[pd.j][pd.l], pd.j, pd.first));
+            for (int q = 0; q < g.n_sample; ++q)
+              samples.set_weights(pd.first + static_cast<std::size_t>(q), lines.back().alpha[q], lines.back().beta[q]);
+          }
+          const std::size_t n_s = samples.size();
+          p1r.resize(n_s);
+          p1i.resize(n_s);
+          for (int f = 0; f < n_k; ++f) {
+            std::copy(d0.begin() + j0, d0.begin() + j1, acc.begin() + j0);
+            if (ks[f] != 0.0) {
+              samples.evaluate_weighted(ks[f] / options.reference_semichord, options.integrals, p1r.data(), p1i.data());
+              for (const RowLine& rl : lines) {
+                double re = -rl.steady, im = 0.0;
+                for (int q = 0; q < rl.n_sample; ++q) {
+                  re += p1r[rl.first + static_cast<std::size_t>(q)];
+                  im += p1i[rl.first + static_cast<std::size_t>(q)];
+                }
+                acc[rl.j] += cd(re, im);
+              }
+            }
+            cd* dst = tile.data() + static_cast<std::size_t>(f) * kTile * n;
+            for (int j = j0; j < j1; ++j) dst[static_cast<std::size_t>(j) * kTile + t] = acc[j];
           }
         }
-        cd* dst = tile.data() + static_cast<std::size_t>(f) * kTile * n;
-        for (int j = j0; j < j1; ++j) dst[static_cast<std::size_t>(j) * kTile + t] = acc[j];
       }
+      for (int f = 0; f < n_k; ++f) {
+        const cd* src = tile.data() + static_cast<std::size_t>(f) * kTile * n;
+        for (int j = 0; j < n; ++j)
+          for (int t = 0; t < rows_here; ++t) out[f](row0 + t, j) = src[static_cast<std::size_t>(j) * kTile + t];
       }
-     }
-     for (int f = 0; f < n_k; ++f) {
-      const cd* src = tile.data() + static_cast<std::size_t>(f) * kTile * n;
-      for (int j = 0; j < n; ++j)
-        for (int t = 0; t < rows_here; ++t) out[f](row0 + t, j) = src[static_cast<std::size_t>(j) * kTile + t];
-     }
     }
   }
   if (!error.empty()) throw ArgumentError(error);
@@ -485,7 +487,8 @@ std::vector<Eigen::MatrixXcd> doublet_lattice_aic_set(const geometry::Mesh& mesh
 
 std::vector<Eigen::MatrixXcd> doublet_lattice_aic_laplace(const geometry::Mesh& mesh,
                                                           const std::vector<std::complex<double>>& ps,
-                                                          const DlmOptions& options, const std::vector<int>& receivers) {
+                                                          const DlmOptions& options,
+                                                          const std::vector<int>& receivers) {
   for (const cd& p : ps)
     if (!std::isfinite(p.real()) || !std::isfinite(p.imag()))
       throw ArgumentError("doublet lattice: the complex reduced frequency must be finite");

@@ -58,7 +58,8 @@ double max_relative(const std::vector<double>& re, const std::vector<double>& im
 TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
   const auto pts = samples();
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  std::printf("dispatched target: %s; targets compiled and supported here:", aero::detail::kernel_batch_target().c_str());
+  std::printf("dispatched target: %s; targets compiled and supported here:",
+              aero::detail::kernel_batch_target().c_str());
   for (int64_t t : targets) std::printf(" %s", hwy::TargetName(t));
   std::printf("\n");
   for (const auto method : {aero::KernelIntegrals::kDesmarais, aero::KernelIntegrals::kLaschka}) {
@@ -69,12 +70,14 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
       for (double w : {0.01, 0.7, 5.0, 40.0}) {
         std::vector<cd> r1, r2;
         double theta = 0.0;  // the largest phase, w |x0| + k |u1|
-        for (std::size_t i = 0; i < pts.size(); ++i) theta = std::max(theta, w * (std::abs(pts[i].x0) + ks.r1_[i] * std::abs(ks.u1_[i])));
+        for (std::size_t i = 0; i < pts.size(); ++i)
+          theta = std::max(theta, w * (std::abs(pts[i].x0) + ks.r1_[i] * std::abs(ks.u1_[i])));
         // Rounding floor of either path: the phases' argument rounding (eps theta) and the fit's
         // sums (eps sum |a_n|: 1.86 Desmarais, 2372 Laschka, whose alternating terms cancel)
         double sum_a = 0.0;
-        for (double a_n : method == aero::KernelIntegrals::kDesmarais ? std::vector<double>(aero::detail::kDesmarais.begin(), aero::detail::kDesmarais.end())
-                                                                       : std::vector<double>(aero::detail::kLaschka.begin(), aero::detail::kLaschka.end()))
+        for (double a_n : method == aero::KernelIntegrals::kDesmarais
+                              ? std::vector<double>(aero::detail::kDesmarais.begin(), aero::detail::kDesmarais.end())
+                              : std::vector<double>(aero::detail::kLaschka.begin(), aero::detail::kLaschka.end()))
           sum_a += std::abs(a_n);
         const double tol = std::max(1e-13, 4.0 * 2.2e-16 * (sum_a + theta));
         for (const Sample& p : pts) {
@@ -91,7 +94,7 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
         double worst = 0.0;
         for (int64_t t : targets) {
           hwy::SetSupportedTargetsForTest(t);
-          ks.prepare(mach);  // the set-up in this target's lanes too
+          ks.prepare(mach);                                                // the set-up in this target's lanes too
           if (w == 0.01 && method == aero::KernelIntegrals::kDesmarais) {  // the steady kernel of prepare
             double es = 0.0, big = 0.0;
             for (std::size_t i = 0; i < n; ++i) {
@@ -108,7 +111,8 @@ TEST(KernelBatch, EveryInstructionSetAgreesWithTheScalarKernel) {
         }
         hwy::SetSupportedTargetsForTest(0);
         std::printf("%s M %.2f omega/U %5.2f: scalar formulas %.3e, SIMD (worst target) %.3e, tolerance %.1e\n",
-                    method == aero::KernelIntegrals::kDesmarais ? "Desmarais" : "Laschka  ", mach, w, scalar, worst, tol);
+                    method == aero::KernelIntegrals::kDesmarais ? "Desmarais" : "Laschka  ", mach, w, scalar, worst,
+                    tol);
       }
     }
   }
@@ -136,27 +140,29 @@ TEST(KernelBatch, PhasesBeyondTheVectorSineRangeFallBackToTheScalarFormulas) {
 }
 
 namespace {
-geometry::Mesh wing_and_tail(double scale) {
-  // a swept, tapered wing with dihedral (non-planar pairs) and a coplanar tail, half model
-  geometry::LiftingSurface wing, tail;
+// A two-section surface with its leading edges and chords scaled by `scale`.
+geometry::LiftingSurface surface(const char* name, Eigen::Vector3d le0, double c0, Eigen::Vector3d le1, double c1,
+                                 int nc, geometry::Spacing::Kind spanwise, int ns, double scale) {
+  geometry::LiftingSurface w;
   geometry::Section a, b;
-  a.leading_edge = Eigen::Vector3d(0.0, 0.0, 0.0) * scale;
-  a.chord = 1.2 * scale;
-  b.leading_edge = Eigen::Vector3d(0.9, 4.0, 0.4) * scale;
-  b.chord = 0.6 * scale;
-  wing.name = "wing";
-  wing.sections = {a, b};
-  wing.chordwise = {geometry::Spacing::Kind::kUniform, 4, {}};
-  wing.spanwise = {{geometry::Spacing::Kind::kCosine, 8, {}}};
-  a.leading_edge = Eigen::Vector3d(4.0, 0.0, 0.6) * scale;
-  a.chord = 0.7 * scale;
-  b.leading_edge = Eigen::Vector3d(4.5, 1.5, 0.6) * scale;
-  b.chord = 0.4 * scale;
-  tail.name = "tail";
-  tail.sections = {a, b};
-  tail.chordwise = {geometry::Spacing::Kind::kUniform, 3, {}};
-  tail.spanwise = {{geometry::Spacing::Kind::kUniform, 4, {}}};
-  return geometry::build_mesh({wing, tail}, geometry::Symmetry::kSymmetric);
+  a.leading_edge = le0 * scale;
+  a.chord = c0 * scale;
+  b.leading_edge = le1 * scale;
+  b.chord = c1 * scale;
+  w.name = name;
+  w.sections = {a, b};
+  w.chordwise = {geometry::Spacing::Kind::kUniform, nc, {}};
+  w.spanwise = {{spanwise, ns, {}}};
+  return w;
+}
+
+// a swept, tapered wing with dihedral (non-planar pairs) and a coplanar tail, half model
+geometry::Mesh wing_and_tail(double scale) {
+  using geometry::Spacing;
+  return geometry::build_mesh(
+      {surface("wing", {0.0, 0.0, 0.0}, 1.2, {0.9, 4.0, 0.4}, 0.6, 4, Spacing::Kind::kCosine, 8, scale),
+       surface("tail", {4.0, 0.0, 0.6}, 0.7, {4.5, 1.5, 0.6}, 0.4, 3, Spacing::Kind::kUniform, 4, scale)},
+      geometry::Symmetry::kSymmetric);
 }
 
 double max_relative_difference(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {

@@ -62,9 +62,11 @@ TEST(Flutter, PkKAndRationalAgreeAtTheCrossing) {
   const double vpk = pk.first_flutter()->velocity, vk = k.first_flutter()->velocity, vpr = pr.first_flutter()->velocity;
   std::printf("U_F/(b w_a): PK %.8f, K %.8f, p-RFA %.8f (fit error %.2e)\n", vpk, vk, vpr, pr.rational_fit_error);
   std::printf("w_F/w_a:     PK %.8f, K %.8f, p-RFA %.8f\n", pk.first_flutter()->frequency_hz * 2 * std::numbers::pi,
-              k.first_flutter()->frequency_hz * 2 * std::numbers::pi, pr.first_flutter()->frequency_hz * 2 * std::numbers::pi);
+              k.first_flutter()->frequency_hz * 2 * std::numbers::pi,
+              pr.first_flutter()->frequency_hz * 2 * std::numbers::pi);
   EXPECT_NEAR(vk, vpk, 2e-3 * vpk);
-  EXPECT_NEAR(k.first_flutter()->frequency_hz, pk.first_flutter()->frequency_hz, 2e-3 * pk.first_flutter()->frequency_hz);
+  EXPECT_NEAR(k.first_flutter()->frequency_hz, pk.first_flutter()->frequency_hz,
+              2e-3 * pk.first_flutter()->frequency_hz);
   EXPECT_NEAR(vpr, vpk, 2e-2 * vpk);  // limited by the rational fit
 }
 
@@ -238,17 +240,26 @@ TEST(Flutter, FreePlungeRigidBodyModeIsHandledByPk) {
   EXPECT_THROW((void)aeroelastic::solve_flutter(s, gaf, ko), ArgumentError);
 }
 
-TEST(Flutter, UnstableBandThatRestabilisesIsFoundByPkAndK) {
-  // Regression, not verification (no published case found; docs/notes/flutter-verification-
-  // research.md): a light typical section (mu = 2, sigma = 0.6, x_alpha = 0.3, a = -0.6,
-  // r^2 = 0.25) flutters at U/(b w_a) = 2.4055 and restabilises at 6.33. The two methods
-  // solve different problems off g = 0 but must find both crossings at the same speeds.
+namespace {
+// The light typical section whose flutter band restabilises (mu = 2, sigma = 0.6, x_alpha = 0.3,
+// a = -0.6, r^2 = 0.25).
+TypicalSection light_section() {
   TypicalSection ts;
   ts.sigma = 0.6;
   ts.x_alpha = 0.3;
   ts.a = -0.6;
   ts.mu = 2.0;
   ts.r2 = 0.25;
+  return ts;
+}
+}  // namespace
+
+TEST(Flutter, UnstableBandThatRestabilisesIsFoundByPkAndK) {
+  // Regression, not verification (no published case found; docs/notes/flutter-verification-
+  // research.md): a light typical section (mu = 2, sigma = 0.6, x_alpha = 0.3, a = -0.6,
+  // r^2 = 0.25) flutters at U/(b w_a) = 2.4055 and restabilises at 6.33. The two methods
+  // solve different problems off g = 0 but must find both crossings at the same speeds.
+  const TypicalSection ts = light_section();
   const auto s = ts.structure();
   const auto gaf = ts.table(linspace(0.0, 4.0, 801));
   const auto pk = aeroelastic::solve_flutter(s, gaf, pk_options(linspace(0.05, 8.0, 800), ts.rho));
@@ -312,7 +323,8 @@ struct CrossedModes {
     const Eigen::Matrix2cd Q = q_at(k);
     const Eigen::Matrix2cd D = Eigen::Matrix2cd::Identity() * p * p -
                                (0.5 * rho * b * velocity / k) * Q.imag().cast<std::complex<double>>() * p +
-                               structure().stiffness.cast<std::complex<double>>() - q * Q.real().cast<std::complex<double>>();
+                               structure().stiffness.cast<std::complex<double>>() -
+                               q * Q.real().cast<std::complex<double>>();
     return std::abs(D.determinant()) / std::pow(std::abs(p), 4);
   }
 };
@@ -383,8 +395,9 @@ void expect_same_pk(const aeroelastic::FlutterResult& a, const aeroelastic::Flut
     EXPECT_EQ(a.crossings[c].branch, b.crossings[c].branch) << what;
     worst_v = std::max(worst_v, std::abs(a.crossings[c].velocity - b.crossings[c].velocity) / b.crossings[c].velocity);
   }
-  std::printf("%s: max |p_cont - p_state| / |p| = %.3e over the branches, crossings %zu, max rel. velocity change %.3e\n",
-              what, worst, a.crossings.size(), worst_v);
+  std::printf(
+      "%s: max |p_cont - p_state| / |p| = %.3e over the branches, crossings %zu, max rel. velocity change %.3e\n", what,
+      worst, a.crossings.size(), worst_v);
   EXPECT_LT(worst, bound) << what;
   EXPECT_LT(worst_v, bound) << what;
 }
@@ -394,8 +407,8 @@ void expect_same_pk(const aeroelastic::FlutterResult& a, const aeroelastic::Flut
 // state-matrix iteration: the same roots on the typical sections above, the restabilising band,
 // the free plunge mode and the two crossing branches.
 TEST(Flutter, PkContinuationGivesTheStateMatrixRoots) {
-  auto both = [](const aeroelastic::ModalStructure& s, const aeroelastic::GafTable& gaf,
-                 aeroelastic::FlutterOptions o, const char* what) {
+  auto both = [](const aeroelastic::ModalStructure& s, const aeroelastic::GafTable& gaf, aeroelastic::FlutterOptions o,
+                 const char* what) {
     for (double tol : {1e-7, 1e-11}) {
       o.tolerance = tol;
       o.pk_continuation = true;
@@ -412,12 +425,7 @@ TEST(Flutter, PkContinuationGivesTheStateMatrixRoots) {
          "typical section");
   }
   {
-    TypicalSection ts;
-    ts.sigma = 0.6;
-    ts.x_alpha = 0.3;
-    ts.a = -0.6;
-    ts.mu = 2.0;
-    ts.r2 = 0.25;
+    const TypicalSection ts = light_section();
     both(ts.structure(), ts.table(linspace(0.0, 4.0, 801)), pk_options(linspace(0.05, 8.0, 800), ts.rho),
          "restabilising band");
   }
